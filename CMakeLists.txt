@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.18)
+project(hydrokit VERSION 0.1.0 LANGUAGES C)
+
+# ---- options -----------------------------------------------------------------
+option(HK_WERROR "Treat compiler warnings as errors" OFF)
+option(HK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HK_TESTS "Build the tests" ON)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+# Everything is compiled with the same warnings; POSIX 2008 for strdup,
+# getline, mkstemp and friends.
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+                    -Wmissing-prototypes)
+add_compile_definitions(_POSIX_C_SOURCE=200809L HK_VERSION="${PROJECT_VERSION}")
+if(HK_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Where the tools look for shipped data when no path is given.
+set(HK_DATADIR "${CMAKE_INSTALL_FULL_DATADIR}/hydrokit")
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+
+if(HK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install -------------------------------------------------------------------
+install(DIRECTORY share/man/ DESTINATION ${CMAKE_INSTALL_MANDIR})
+install(DIRECTORY share/doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY share/python share/data share/deps
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/hydrokit OPTIONAL)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -1,0 +1,188 @@
+/* cli.c -- shared option, error, output and progress handling for tools. */
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+void hk_cli_init(hk_tool *tool, const char *name, int argc, char **argv)
+{
+    tool->name = name;
+    tool->argc = argc;
+    tool->argv = argv;
+    signal(SIGPIPE, SIG_IGN);
+}
+
+void hk_cli_error(const hk_tool *tool, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "%s: ", tool->name);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+int hk_cli_usage(const hk_tool *tool, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "%s: ", tool->name);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, "\nTry '%s --help' for more information.\n", tool->name);
+    va_end(ap);
+    return HK_EXIT_USAGE;
+}
+
+int hk_cli_version(const hk_tool *tool)
+{
+    printf("%s (hydrokit) %s\n", tool->name, HK_VERSION);
+    return HK_EXIT_OK;
+}
+
+int hk_cli_finish(const hk_tool *tool, int rc, const hk_error *err)
+{
+    if (rc == HK_OK || rc == HK_EPIPE)
+        return HK_EXIT_OK;
+    hk_cli_error(tool, "%s", err->msg);
+    return HK_EXIT_FAILURE;
+}
+
+int hk_cli_open_input(const char *path, FILE **fp, const char **label, hk_error *err)
+{
+    if (!path || strcmp(path, "-") == 0) {
+        *fp = stdin;
+        *label = "stdin";
+        return HK_OK;
+    }
+    *fp = fopen(path, "rb");
+    *label = path;
+    if (!*fp)
+        return hk_fail(err, errno == ENOENT ? HK_ENOTFOUND : HK_EIO, "%s: %s", path,
+                       strerror(errno));
+    return HK_OK;
+}
+
+void hk_cli_close_input(FILE *fp)
+{
+    if (fp && fp != stdin)
+        fclose(fp);
+}
+
+int hk_output_open(hk_output *out, const char *path, int binary, hk_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (!path || strcmp(path, "-") == 0) {
+        if (binary && isatty(STDOUT_FILENO))
+            return hk_fail(err, HK_EINVAL, "refusing to write a binary database to a "
+                           "terminal; redirect stdout or use -o FILE");
+        out->fp = stdout;
+        out->label = "stdout";
+        return HK_OK;
+    }
+    size_t n = strlen(path);
+    out->path = strdup(path);
+    out->tmp = malloc(n + 16);
+    if (!out->path || !out->tmp) {
+        hk_output_abort(out);
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    }
+    snprintf(out->tmp, n + 16, "%s.tmpXXXXXX", path);
+    int fd = mkstemp(out->tmp);
+    if (fd < 0 || !(out->fp = fdopen(fd, "wb"))) {
+        int e = errno;
+        if (fd >= 0)
+            close(fd);
+        free(out->tmp);
+        out->tmp = NULL;
+        hk_output_abort(out);
+        return hk_fail(err, HK_EIO, "%s: cannot create: %s", path, strerror(e));
+    }
+    out->label = out->path;
+    return HK_OK;
+}
+
+int hk_output_commit(hk_output *out, hk_error *err)
+{
+    if (!out->path) {
+        if (fflush(stdout) != 0)
+            return errno == EPIPE ? HK_EPIPE
+                                  : hk_fail(err, HK_EIO, "stdout: %s", strerror(errno));
+        return HK_OK;
+    }
+    int bad = fflush(out->fp) != 0;
+    bad |= fclose(out->fp) != 0;
+    out->fp = NULL;
+    if (bad || rename(out->tmp, out->path) != 0) {
+        int e = errno;
+        hk_output_abort(out);
+        return hk_fail(err, HK_EIO, "%s: %s", out->path ? out->path : "output", strerror(e));
+    }
+    free(out->tmp);
+    free(out->path);
+    out->tmp = out->path = NULL;
+    return HK_OK;
+}
+
+void hk_output_abort(hk_output *out)
+{
+    if (out->fp && out->fp != stdout)
+        fclose(out->fp);
+    out->fp = NULL;
+    if (out->tmp)
+        remove(out->tmp);
+    free(out->tmp);
+    free(out->path);
+    out->tmp = out->path = NULL;
+}
+
+int hk_progress_enabled(void) { return isatty(STDERR_FILENO); }
+
+void hk_progress(const hk_tool *tool, const char *fmt, ...)
+{
+    if (!hk_progress_enabled())
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "\r%s: ", tool->name);
+    vfprintf(stderr, fmt, ap);
+    fputs("\033[K", stderr);
+    va_end(ap);
+}
+
+void hk_progress_done(const hk_tool *tool)
+{
+    (void)tool;
+    if (hk_progress_enabled())
+        fputs("\r\033[K", stderr);
+}
+
+int hk_cli_history(const hk_tool *tool, hdb_writer *wr, unsigned long long index,
+                   hk_error *err)
+{
+    hdb_record *rec;
+    int rc = hdb_history_record(&rec, index, tool->name, HK_VERSION, tool->argc,
+                                tool->argv, err);
+    if (rc)
+        return rc;
+    rc = hdb_writer_put(wr, rec, err);
+    hdb_record_free(rec);
+    return rc;
+}
+
+int hk_parse_double(const char *s, double *v, int allow_inf)
+{
+    char *end;
+    errno = 0;
+    if (!s || !*s)
+        return -1;
+    double d = strtod(s, &end);
+    if (*end != 0 || errno == ERANGE || isnan(d) || (!allow_inf && isinf(d)))
+        return -1;
+    *v = d;
+    return 0;
+}

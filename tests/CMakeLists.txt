@@ -1,0 +1,19 @@
+# Unit tests (tests/unit), tool tests running real pipelines (tests/tools),
+# fuzz-corpus replays (tests/fuzz).  `ctest` runs them all.
+set(HK_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(hk_unit_test name)
+  add_executable(${name} unit/${name}.c)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_definitions(${name} PRIVATE HK_TEST_DATA="${HK_TEST_DATA}")
+  add_test(NAME unit.${name} COMMAND ${name})
+endfunction()
+
+hk_unit_test(test_hdb hk_hdb m)
+
+# Each area keeps its test list in its own file.
+foreach(part IN ITEMS wamit tools python fuzz)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
+  endif()
+endforeach()
