@@ -46,6 +46,19 @@ endif()
 # ---- install -------------------------------------------------------------------
 install(DIRECTORY share/man/ DESTINATION ${CMAKE_INSTALL_MANDIR})
 install(DIRECTORY share/doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY share/python share/data share/deps
+install(DIRECTORY share/python share/data share/deps share/validation
         DESTINATION ${CMAKE_INSTALL_DATADIR}/hydrokit OPTIONAL)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# ---- the reference study ---------------------------------------------------------
+# `cmake --build build --target study` builds the tools and runs
+# share/validation/Makefile with them, writing into build/study/.
+find_program(HK_MAKE NAMES make gmake)
+if(HK_MAKE AND TARGET hdb AND TARGET wamit2db)
+  add_custom_target(study
+    COMMAND ${HK_MAKE} --no-print-directory -f ${CMAKE_SOURCE_DIR}/share/validation/Makefile
+            OUT=${CMAKE_BINARY_DIR}/study BIN=$<TARGET_FILE_DIR:hdb>
+    DEPENDS hdb wamit2db
+    USES_TERMINAL
+    COMMENT "Reference study: 200,000 DWT tanker at an open berth")
+endif()

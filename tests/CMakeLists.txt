@@ -10,6 +10,10 @@ function(hk_unit_test name)
 endfunction()
 
 hk_unit_test(test_hdb hk_hdb m)
+hk_unit_test(test_hdb_large hk_hdb m)
+if(TARGET hk_wamit)
+  hk_unit_test(test_conventions hk_wamit hk_hdb m)
+endif()
 
 # Each area keeps its test list in its own file.
 foreach(part IN ITEMS wamit tools python fuzz)

@@ -16,7 +16,7 @@ static const unsigned char END_TAG[4] = {'H', 'E', 'N', 'D'};
 #define END_RECORD_SIZE 20
 #define FIXED_HEADER_SIZE 24
 #define COPY_CHUNK ((size_t)1 << 20)   /* pass-through buffer */
-#define LOAD_CHUNK ((size_t)1 << 26)   /* hashing granularity of loads */
+#define LOAD_CHUNK ((size_t)1 << 20)   /* read-and-hash step, small enough to stay in cache */
 
 /* ---- little-endian helpers ------------------------------------------------ */
 

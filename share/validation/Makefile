@@ -1,0 +1,37 @@
+# The reference study, end to end: a 200,000 DWT tanker moored at an open
+# berth in 22.68 m of water (van Oortmerssen 1976).
+#
+#   make -f share/validation/Makefile OUT=build/study BIN=build/tools
+#
+# BIN is where the tools are (default: on PATH); OUT receives every product.
+# Today the chain is: import the frequency-domain data, print a summary.
+# Later steps (impulse responses, waves, time-domain runs, spectra, the
+# comparison with the model tests) are added here as their tools land.
+
+HERE := $(dir $(abspath $(lastword $(MAKEFILE_LIST))))
+DATA := $(HERE)../data/tanker-hams
+OUT  ?= study
+BIN  ?=
+tool  = $(if $(BIN),$(BIN)/$(1),$(1))
+
+# The study's environment (van Oortmerssen 1976): sea water, 22.68 m deep.
+RHO   := 1025
+G     := 9.80665
+DEPTH := 22.68
+
+.PHONY: all summary clean
+all: summary
+
+$(OUT)/tanker.hdb: $(DATA)/Buoy.1 $(DATA)/Buoy.3 $(DATA)/Buoy.hst
+	@mkdir -p $(OUT)
+	$(call tool,wamit2db) --writer hams --rho $(RHO) --g $(G) --depth $(DEPTH) \
+	    -o $@ $(DATA)/Buoy
+
+$(OUT)/summary.txt: $(OUT)/tanker.hdb
+	$(call tool,hdb) summary $< > $@
+
+summary: $(OUT)/summary.txt
+	@cat $<
+
+clean:
+	rm -f $(OUT)/tanker.hdb $(OUT)/summary.txt
