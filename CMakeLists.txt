@@ -31,6 +31,18 @@ if(HK_SANITIZE)
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(HK_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HK_FUZZ=ON needs clang for libFuzzer, but the C compiler "
+            "is ${CMAKE_C_COMPILER_ID}: configure a fresh build directory with "
+            "CC=clang cmake -DHK_FUZZ=ON ...")
+  endif()
+  # Everything gets coverage instrumentation and the sanitizers; only the fuzz
+  # targets link libFuzzer itself (tests/fuzz.cmake).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Where the tools look for shipped data when no path is given.
 set(HK_DATADIR "${CMAKE_INSTALL_FULL_DATADIR}/hydrokit")
@@ -41,6 +53,11 @@ add_subdirectory(tools)
 if(HK_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Benchmarks (not tests): bench/README.md.
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
 endif()
 
 # ---- install -------------------------------------------------------------------

@@ -1,5 +1,6 @@
 # One static library per module; dependencies only point down towards hdb.
-add_library(hk_hdb STATIC hdb/record.c hdb/set.c hdb/stream.c hdb/history.c)
+add_library(hk_hdb STATIC hdb/record.c hdb/set.c hdb/stream.c hdb/history.c hdb/print.c
+            hdb/merge.c hdb/pattern.c)
 target_include_directories(hk_hdb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hdb)
 target_link_libraries(hk_hdb PUBLIC PkgConfig::XXHASH)
 

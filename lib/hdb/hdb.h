@@ -217,6 +217,10 @@ int hdb_history_record(hdb_record **out, uint64_t index, const char *tool,
                        hk_error *err);
 /* Number of records named history/... in the set. */
 uint64_t hdb_history_count(const hdb_set *set);
+/* 1 when name is that of a history record ("history/..."), else 0. */
+int hdb_is_history(const char *name);
+/* k of "history/<k>" (a decimal number), or -1 for any other name. */
+long long hdb_history_index(const char *name);
 
 #ifdef __cplusplus
 }

@@ -1,6 +1,7 @@
 /* history.c -- the provenance record each tool appends ("history/<k>"). */
 #include "hdb.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -105,4 +106,21 @@ int hdb_history_record(hdb_record **out, uint64_t index, const char *tool,
     }
     *out = rec;
     return HK_OK;
+}
+
+int hdb_is_history(const char *name)
+{
+    return strncmp(name, "history/", 8) == 0;
+}
+
+long long hdb_history_index(const char *name)
+{
+    if (!hdb_is_history(name))
+        return -1;
+    char *end;
+    errno = 0;
+    long long k = strtoll(name + 8, &end, 10);
+    if (end == name + 8 || *end || errno || k < 0)
+        return -1;
+    return k;
 }

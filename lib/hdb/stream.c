@@ -331,7 +331,8 @@ static int parse_header(hdb_reader *rd, hk_error *err)
         }
         char k[HDB_MAX_ATTR_KEY + 1];
         char *v = malloc(vlen + 1);
-        if (!v || klen == 0 || klen > HDB_MAX_ATTR_KEY) {
+        /* a NUL inside the key would hide the rest of it from the checks */
+        if (!v || klen == 0 || klen > HDB_MAX_ATTR_KEY || memchr(key, 0, klen)) {
             free(v);
             info->attrs = tmp.attrs, info->nattrs = tmp.nattrs;
             return v ? hk_fail(err, HK_EFORMAT, RECFMT " '%s': bad attribute key length",
@@ -500,12 +501,19 @@ static int consume_payload(hdb_reader *rd, unsigned char *dst, FILE *copy_to,
     free(buf);
     if (rc) {
         rd->state = BROKEN;
-        return rc == HK_ETRUNC ? hk_fail_prefix(err, rc, RECFMT " '%s'", RECARG, rd->info.name)
-                               : rc;
+        return rc == HK_ETRUNC
+                   ? hk_fail(err, rc, RECFMT " '%s': truncated: stream ends inside its "
+                             "payload at byte %llu", RECARG, rd->info.name,
+                             (unsigned long long)rd->offset)
+                   : rc;
     }
     unsigned char hash[8];
     if ((rc = read_exact(rd, hash, 8, "a record checksum", err)) != HK_OK)
-        return hk_fail_prefix(err, rc, RECFMT " '%s'", RECARG, rd->info.name);
+        return rc == HK_ETRUNC
+                   ? hk_fail(err, rc, RECFMT " '%s': truncated: stream ends inside its "
+                             "checksum at byte %llu", RECARG, rd->info.name,
+                             (unsigned long long)rd->offset)
+                   : rc;
     if (get64(hash) != want) {
         rd->state = BROKEN;
         return hk_fail(err, HK_ECHECKSUM, RECFMT " '%s': checksum mismatch (corrupt data)",

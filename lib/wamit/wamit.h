@@ -4,7 +4,8 @@
  * Import: wamit_import() reads a run's files (.1 .2 .3 .4 .7 .8 .9 .hst
  * .12d .12s, plus .cfg .pot .frc .out for scales and body data), turns the
  * WAMIT nondimensional values into SI with the WAMIT normalisations, and puts
- * the records of share/doc/schema.md into an hdb_set.  Export:
+ * the records of share/doc/schema.md into an hdb_set (share/doc/wamit.md says
+ * which file gives which record).  Export:
  * wamit_export() writes them back as WAMIT numeric files.
  *
  * Errors name the file and line: "dir/tanker.1:37: expected 5 numbers, found 4".
@@ -71,6 +72,11 @@ int wamit_import(const char *const *paths, size_t npaths, const wamit_options *o
 int wamit_import_memory(const char *name, const char *data, size_t len,
                         const wamit_options *opt, hdb_set *set, wamit_report *rep,
                         hk_error *err);
+
+/* One paragraph for people about an imported set: bodies, frequencies,
+ * headings, the files the records came from.  *text is owned by the caller
+ * (free()). */
+int wamit_summary(const hdb_set *set, char **text, hk_error *err);
 
 /* Exports the hydrodynamic records of set as WAMIT numeric files
  * basename.1 .3 .2 .4 .hst .7 .8 .9 .12d .12s (those whose records exist),

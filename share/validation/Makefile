@@ -8,11 +8,14 @@
 # Later steps (impulse responses, waves, time-domain runs, spectra, the
 # comparison with the model tests) are added here as their tools land.
 
-HERE := $(dir $(abspath $(lastword $(MAKEFILE_LIST))))
+SELF := $(abspath $(lastword $(MAKEFILE_LIST)))
+HERE := $(dir $(SELF))
 DATA := $(HERE)../data/tanker-hams
 OUT  ?= study
 BIN  ?=
 tool  = $(if $(BIN),$(BIN)/$(1),$(1))
+# products are remade when the recipe or (with BIN) the tools change
+TOOLS := $(if $(BIN),$(BIN)/wamit2db $(BIN)/hdb) $(SELF)
 
 # The study's environment (van Oortmerssen 1976): sea water, 22.68 m deep.
 RHO   := 1025
@@ -22,12 +25,15 @@ DEPTH := 22.68
 .PHONY: all summary clean
 all: summary
 
-$(OUT)/tanker.hdb: $(DATA)/Buoy.1 $(DATA)/Buoy.3 $(DATA)/Buoy.hst
+# HAMS computed its zero- and infinite-frequency rows without the sea bed
+# (they equal a deep-water run; see $(DATA)/README.md), so they are dropped
+# here rather than passed on as finite-depth limits.
+$(OUT)/tanker.hdb: $(DATA)/Buoy.1 $(DATA)/Buoy.3 $(DATA)/Buoy.hst $(TOOLS)
 	@mkdir -p $(OUT)
-	$(call tool,wamit2db) --writer hams --rho $(RHO) --g $(G) --depth $(DEPTH) \
-	    -o $@ $(DATA)/Buoy
+	$(call tool,wamit2db) -q --writer hams --rho $(RHO) --g $(G) --depth $(DEPTH) $(DATA)/Buoy \
+	    | $(call tool,hdb) rm -o $@ hydro/added_mass_zero hydro/added_mass_inf
 
-$(OUT)/summary.txt: $(OUT)/tanker.hdb
+$(OUT)/summary.txt: $(OUT)/tanker.hdb $(TOOLS)
 	$(call tool,hdb) summary $< > $@
 
 summary: $(OUT)/summary.txt

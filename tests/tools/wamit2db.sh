@@ -1,0 +1,101 @@
+#!/bin/sh
+# wamit2db.sh TOOL DATADIR -- runs wamit2db as a user would: every data set
+# imports, output is an HDB stream, errors give "file:line:", exit 1 and no
+# output file, usage errors exit 2.
+set -u
+tool=$1
+data=$2
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/wamit2db.XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+
+# The stream starts with the HDB magic 89 48 44 42 0D 0A 1A 0A.
+is_hdb() {
+    [ "$(od -An -tx1 -N8 "$1" | tr -d ' \n')" = "894844420d0a1a0a" ]
+}
+
+ok() {   # ok NAME ARGS...: imports into $tmp/NAME.hdb
+    name=$1
+    shift
+    if ! "$tool" -q "$@" -o "$tmp/$name.hdb" 2>"$tmp/$name.err"; then
+        fail "$name: exit $?: $(cat "$tmp/$name.err")"
+        return
+    fi
+    is_hdb "$tmp/$name.hdb" || fail "$name: output is not an HDB stream"
+    [ -s "$tmp/$name.err" ] && fail "$name: -q printed: $(cat "$tmp/$name.err")"
+    ls "$tmp" | grep -q '\.tmp' && fail "$name: temporary file left behind"
+}
+
+w=$data/wamit
+ok mss "$w/mss-tanker/tanker"
+ok sphere "$w/wecsim-sphere/sphere"
+ok iea15 --ulen 1 --rho 1025 "$w/iea15-semi/IEA-15-240-RWT-UMaineSemi.1" \
+    "$w/iea15-semi/IEA-15-240-RWT-UMaineSemi.3" "$w/iea15-semi/IEA-15-240-RWT-UMaineSemi.hst" \
+    "$w/iea15-semi/IEA-15-240-RWT-UMaineSemi.12d" "$w/iea15-semi/IEA-15-240-RWT-UMaineSemi.12s"
+ok f2t "$w/f2t-buoya5/BuoyA5"
+ok hamscyl --writer hams "$w/hams-cylinder/Buoy"
+ok hamsx10 --writer hams --depth 22.68 --rho 1025 --g 9.80665 "$w/hams-tanker/froude-x10-rescaled/Buoy"
+ok hamsfull --writer=hams --depth=22.68 --rho=1025 --g=9.80665 "$w/hams-tanker/full-scale/Buoy"
+ok depthinf --depth inf --first-column period "$w/mss-tanker/tanker.1"
+
+# stdout, and the report + summary on stderr without -q
+if "$tool" "$w/mss-tanker/tanker" >"$tmp/out.hdb" 2>"$tmp/out.err"; then
+    is_hdb "$tmp/out.hdb" || fail "stdout: not an HDB stream"
+    grep -q '^wamit2db: 1 body, 58 frequencies' "$tmp/out.err" || fail "no summary: $(cat "$tmp/out.err")"
+    grep -q '^wamit2db: tanker.9: Im of the mean drift ignored' "$tmp/out.err" || fail "no report"
+    cmp -s "$tmp/out.hdb" "$tmp/mss.hdb" && fail "history record should differ (command line)"
+else
+    fail "stdout import failed"
+fi
+# the same command twice gives the same bytes (SOURCE_DATE_EPOCH fixes the time)
+SOURCE_DATE_EPOCH=0 "$tool" -q "$w/mss-tanker/tanker" >"$tmp/a.hdb"
+SOURCE_DATE_EPOCH=0 "$tool" -q "$w/mss-tanker/tanker" >"$tmp/b.hdb"
+cmp -s "$tmp/a.hdb" "$tmp/b.hdb" || fail "output not reproducible"
+
+# errors: exit 1, "wamit2db: file:line: ...", no output file
+bad() {   # bad PATH PATTERN
+    rm -f "$tmp/bad.hdb"
+    "$tool" "$1" -o "$tmp/bad.hdb" 2>"$tmp/bad.err"
+    rc=$?
+    [ $rc -eq 1 ] || fail "$1: exit $rc, expected 1"
+    grep -q "^wamit2db: .*$2" "$tmp/bad.err" || fail "$1: message: $(cat "$tmp/bad.err")"
+    [ -e "$tmp/bad.hdb" ] && fail "$1: output file left behind"
+    ls "$tmp" | grep -q 'bad.hdb.tmp' && fail "$1: temporary file left behind"
+}
+b=$data/wamit-bad
+bad "$b/missing-column.1" 'missing-column.1:3: expected 5 numbers, found 4'
+bad "$b/non-number.3" "non-number.3:3: column 6: 'x.015522E+01' is not a number"
+bad "$b/nan.1" "nan.1:2: column 4: 'NaN' is not a finite number"
+bad "$b/duplicate.1" 'duplicate.1:4: duplicate row'
+bad "$b/mode7/mode7" 'mode7.1:2: mode index 7 out of range 1..6'
+bad "$b/freqmix/freqmix" 'freqmix.3:2: period 1.2 s is not among the periods of .*freqmix.1'
+bad "$b/truncated.3" 'truncated.3:2: expected 7 numbers, found 5'
+bad "$b/header-only.1" 'header-only.1:1: no data rows in the file'
+bad "$b/two-headers.1" 'two-headers.1:2: expected 4 to 5 numbers, found 6'
+bad "$b/empty.3" 'empty.3: the file is empty'
+bad "$w/f2t-buoya5" 'several runs'
+bad "$tmp/nothing-here" 'no such file'
+# a failing import on stdout writes no end record: nothing at all here
+"$tool" "$b/nan.1" >"$tmp/fail.hdb" 2>/dev/null
+[ -s "$tmp/fail.hdb" ] && fail "failed import wrote to stdout"
+
+# usage errors exit 2; --help and --version exit 0
+usage() {
+    "$tool" "$@" >/dev/null 2>&1
+    rc=$?
+    [ $rc -eq 2 ] || fail "'$*': exit $rc, expected 2"
+}
+usage
+usage --bogus "$w/mss-tanker/tanker"
+usage --rho
+usage --rho -3 "$w/mss-tanker/tanker"
+usage --rho abc "$w/mss-tanker/tanker"
+usage --depth nan "$w/mss-tanker/tanker"
+usage --first-column 5 "$w/mss-tanker/tanker"
+usage --writer nemoh "$w/mss-tanker/tanker"
+"$tool" --help | grep -q '^Usage: wamit2db' || fail "--help"
+"$tool" --version | grep -q '^wamit2db (hydrokit) ' || fail "--version"
+
+[ $fails -eq 0 ] && echo "wamit2db.sh: all passed"
+exit $((fails != 0))

@@ -1,0 +1,142 @@
+/*
+ * hdb -- inspect and rearrange hydrokit databases.
+ *
+ *   hdb ls [-l] [FILE]                       list the records
+ *   hdb cat [--json] [-p DIGITS] FILE NAME...  print values
+ *   hdb check [FILE...]                      verify checksums and structure
+ *   hdb rm [-f] [-i IN] [-o OUT] PATTERN...  remove records (streaming)
+ *   hdb merge [--replace] [-o OUT] FILE...   union, or merge along frequency
+ *   hdb history [FILE]                       the provenance records
+ *   hdb wamit [--ulen L] [--digits D] [FILE] BASENAME   export WAMIT files
+ *   hdb summary [FILE]                       what a hydrodynamicist asks first
+ *
+ * FILE "-" (or an absent FILE) is stdin.  The man page hdb(1) is the full
+ * description; the usage texts below are its summary.  This file is the
+ * dispatcher; hdb_tool.h lists where each subcommand lives.
+ */
+#include <errno.h>
+#include <string.h>
+
+#include "hdb_tool.h"
+
+/* ---- the command table ------------------------------------------------------- */
+
+typedef int (*command_fn)(const hk_tool *tool, int argc, char **argv);
+
+typedef struct command {
+    const char *name;
+    command_fn run;
+    const char *usage;
+} command;
+
+static int cmd_help(const hk_tool *tool, int argc, char **argv);
+
+static const command COMMANDS[] = {
+    {"ls", cmd_ls,
+     "usage: hdb ls [-l] [FILE]\n"
+     "List the records: name, type, shape, units.  -l, --long adds the payload\n"
+     "size in bytes and, below each record, its other attributes.\n"},
+    {"cat", cmd_cat,
+     "usage: hdb cat [--json] [-p DIGITS] FILE NAME...\n"
+     "Print the values of the named records (FILE '-' is stdin).  Text: a 1-D\n"
+     "array as a column, otherwise one line per combination of all indices but\n"
+     "the last, a blank line between blocks of the outermost index when there\n"
+     "are three or more; complex values as 're im'.  Several records: each\n"
+     "starts with a '# name type shape units' line, two blank lines between.\n"
+     "  --json           one JSON object per record, one per line\n"
+     "  -p, --digits N   significant digits, 1 to 17 (default 17: exact)\n"},
+    {"check", cmd_check,
+     "usage: hdb check [FILE...]\n"
+     "Verify every checksum and the structure of each FILE; print\n"
+     "'FILE: ok, N records, B bytes' or the error.  Exit status 1 if any is bad.\n"},
+    {"rm", cmd_rm,
+     "usage: hdb rm [-f] [-i IN] [-o OUT] PATTERN...\n"
+     "Copy a database without the records matching any PATTERN: a name, a group\n"
+     "ending in '/' (e.g. hydro/), or a shell glob (e.g. 'hydro/qtf_*').  Reads\n"
+     "IN (default stdin), writes OUT (default stdout), streaming.\n"
+     "  -f, --force      a PATTERN that matches nothing is not an error\n"},
+    {"merge", cmd_merge,
+     "usage: hdb merge [--replace] [-o OUT] FILE...\n"
+     "Union of the records of the FILEs.  A name in several FILEs with different\n"
+     "values is an error unless --replace (the later FILE wins).  History\n"
+     "records are kept and renumbered in order.  FILEs whose hydro/omega are\n"
+     "disjoint are merged along frequency (see hdb(1)).\n"
+     "  -o, --output OUT write OUT instead of stdout\n"},
+    {"history", cmd_history,
+     "usage: hdb history [FILE]\n"
+     "The history records, one per line: index, utc, tool, version, command.\n"},
+    {"wamit", cmd_wamit,
+     "usage: hdb wamit [--ulen L] [--digits D] [FILE] BASENAME\n"
+     "Write WAMIT numeric files BASENAME.1 .3 .2 .4 .7 .8 .9 .12d .12s .hst from\n"
+     "the records present; the files written are listed on stderr.\n"
+     "  --ulen L         length scale (default: record wamit/ulen, else 1)\n"
+     "  --digits D       significant digits (default 7, as WAMIT)\n"},
+    {"summary", cmd_summary,
+     "usage: hdb summary [FILE]\n"
+     "A short summary of a hydrodynamic database: environment, bodies,\n"
+     "frequencies, headings, records present, stiffness and added mass.\n"},
+    {"help", cmd_help, "usage: hdb help [SUBCOMMAND]\n"},
+};
+
+#define NCOMMANDS (sizeof COMMANDS / sizeof *COMMANDS)
+
+/* ---- help and dispatch ------------------------------------------------------------ */
+
+static const command *find_command(const char *name)
+{
+    for (size_t i = 0; i < NCOMMANDS; i++)
+        if (strcmp(COMMANDS[i].name, name) == 0)
+            return &COMMANDS[i];
+    return NULL;
+}
+
+static int print_overview(void)
+{
+    printf("usage: hdb SUBCOMMAND [OPTION]... [ARG]...\n"
+           "Inspect and rearrange hydrokit databases (HDB).  FILE '-' or absent: stdin.\n\n");
+    for (size_t i = 0; i < NCOMMANDS; i++) {
+        const char *u = COMMANDS[i].usage;
+        const char *nl = strchr(u, '\n');
+        printf("  %.*s\n", (int)(nl - u) - 7, u + 7);
+    }
+    printf("\n  hdb --help, hdb --version, hdb help SUBCOMMAND\n"
+           "Exit status: 0 success, 1 failure, 2 usage error.  See hdb(1).\n");
+    return fflush(stdout) == 0 || errno == EPIPE ? HK_EXIT_OK : HK_EXIT_FAILURE;
+}
+
+static int cmd_help(const hk_tool *tool, int argc, char **argv)
+{
+    if (argc < 2)
+        return print_overview();
+    if (argc > 2)
+        return usage_error(tool, "help", "expected one SUBCOMMAND");
+    const command *cmd = find_command(argv[1]);
+    if (!cmd)
+        return hk_cli_usage(tool, "unknown subcommand '%s'", argv[1]);
+    fputs(cmd->usage, stdout);
+    return fflush(stdout) == 0 || errno == EPIPE ? HK_EXIT_OK : HK_EXIT_FAILURE;
+}
+
+int main(int argc, char **argv)
+{
+    hk_tool tool;
+    hk_cli_init(&tool, "hdb", argc, argv);
+    if (argc < 2)
+        return hk_cli_usage(&tool, "missing SUBCOMMAND");
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)
+        return print_overview();
+    if (strcmp(argv[1], "--version") == 0)
+        return hk_cli_version(&tool);
+    const command *cmd = find_command(argv[1]);
+    if (!cmd)
+        return hk_cli_usage(&tool, "unknown subcommand '%s'", argv[1]);
+    /* `hdb SUB --help` is `hdb help SUB` */
+    for (int i = 2; i < argc && strcmp(argv[i], "--") != 0; i++)
+        if (strcmp(argv[i], "--help") == 0) {
+            char *help_argv[] = {"help", argv[1], NULL};
+            return cmd_help(&tool, 2, help_argv);
+        }
+    opterr = 0;
+    optind = 1;
+    return cmd->run(&tool, argc - 1, argv + 1);
+}
