@@ -159,28 +159,6 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     return -1;
 }
 
-static int write_set(const hk_tool *tool, const hdb_set *set, const char *path, hk_error *err)
-{
-    hk_output out;
-    int rc = hk_output_open(&out, path, 1, err);
-    if (rc)
-        return rc;
-    hdb_writer *wr = NULL;
-    rc = hdb_writer_open(&wr, out.fp, out.label, err);
-    for (size_t i = 0; !rc && i < set->n; i++)
-        rc = hdb_writer_put(wr, set->recs[i], err);
-    if (!rc)   /* history last: it is this tool's own record */
-        rc = hk_cli_history(tool, wr, hdb_history_count(set), err);
-    if (!rc)
-        rc = hdb_writer_finish(wr, err);
-    hdb_writer_free(wr);
-    if (!rc)
-        rc = hk_output_commit(&out, err);
-    else
-        hk_output_abort(&out);
-    return rc;
-}
-
 static void print_report(const hk_tool *tool, const wamit_report *rep, const hdb_set *set)
 {
     for (size_t i = 0; i < rep->n; i++)
@@ -210,7 +188,7 @@ int main(int argc, char **argv)
     if (!rc)
         rc = wamit_import(a.paths, a.npaths, &a.opt, set, &rep, &err);
     if (!rc)
-        rc = write_set(&tool, set, a.out, &err);
+        rc = hk_cli_write_set(&tool, set, a.out, &err);
     if ((rc == HK_OK || rc == HK_EPIPE) && !a.quiet)
         print_report(&tool, &rep, set);
     code = hk_cli_finish(&tool, rc, &err);

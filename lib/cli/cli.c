@@ -174,6 +174,28 @@ int hk_cli_history(const hk_tool *tool, hdb_writer *wr, unsigned long long index
     return rc;
 }
 
+int hk_cli_write_set(const hk_tool *tool, const hdb_set *set, const char *path,
+                     hk_error *err)
+{
+    hk_output out;
+    int rc = hk_output_open(&out, path, 1, err);
+    if (rc)
+        return rc;
+    hdb_writer *wr = NULL;
+    rc = hdb_writer_open(&wr, out.fp, out.label, err);
+    for (size_t i = 0; !rc && i < set->n; i++)
+        rc = hdb_writer_put(wr, set->recs[i], err);
+    if (!rc)   /* history last: it is this tool's own record */
+        rc = hk_cli_history(tool, wr, hdb_history_count(set), err);
+    if (!rc)
+        rc = hdb_writer_finish(wr, err);
+    hdb_writer_free(wr);
+    if (!rc)
+        return hk_output_commit(&out, err);
+    hk_output_abort(&out);
+    return rc;
+}
+
 int hk_parse_double(const char *s, double *v, int allow_inf)
 {
     char *end;

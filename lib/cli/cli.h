@@ -97,6 +97,12 @@ void hk_progress_done(const hk_tool *tool);
 int hk_cli_history(const hk_tool *tool, hdb_writer *wr, unsigned long long index,
                    hk_error *err);
 
+/* Writes set, then the tool's history record (numbered after the history
+ * records already in set), to path (NULL or "-": stdout) through
+ * hk_output, so that a failure leaves no file and no end record. */
+int hk_cli_write_set(const hk_tool *tool, const hdb_set *set, const char *path,
+                     hk_error *err);
+
 /* Parses a double, rejecting trailing garbage, NaN and infinities unless
  * allow_inf; returns 0 on success. */
 int hk_parse_double(const char *s, double *v, int allow_inf);

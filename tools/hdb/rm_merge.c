@@ -135,30 +135,6 @@ static int merge_files(hdb_merger *m, char **paths, int n, hk_error *err)
     return rc;
 }
 
-/* Writes the merged set and the merge's own history record to out_path
- * through a temporary file. */
-static int write_merged(const hk_tool *tool, const hdb_set *set, const char *out_path,
-                        hk_error *err)
-{
-    hk_output out;
-    hdb_writer *wr = NULL;
-    int rc = hk_output_open(&out, out_path, 1, err);
-    if (rc)
-        return rc;
-    rc = hdb_writer_open(&wr, out.fp, out.label, err);
-    for (size_t i = 0; !rc && i < set->n; i++)
-        rc = hdb_writer_put(wr, set->recs[i], err);
-    if (!rc)
-        rc = hk_cli_history(tool, wr, hdb_history_count(set), err);
-    if (!rc)
-        rc = hdb_writer_finish(wr, err);
-    hdb_writer_free(wr);
-    if (!rc)
-        return hk_output_commit(&out, err);
-    hk_output_abort(&out);
-    return rc;
-}
-
 static int run_merge(const hk_tool *tool, char **paths, int n, const char *out_path,
                      int replace, hk_error *err)
 {
@@ -171,7 +147,7 @@ static int run_merge(const hk_tool *tool, char **paths, int n, const char *out_p
         rc = hdb_merger_finish(m, &merged, err);
     hdb_merger_free(m);
     if (!rc)
-        rc = write_merged(tool, merged, out_path, err);
+        rc = hk_cli_write_set(tool, merged, out_path, err);
     hdb_set_free(merged);
     return rc;
 }
