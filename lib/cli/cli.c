@@ -1,5 +1,9 @@
 /* cli.c -- shared option, error, output and progress handling for tools. */
+#define _GNU_SOURCE   /* F_SETPIPE_SZ */
 #include "cli.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
 
 #include <errno.h>
 #include <math.h>
@@ -9,12 +13,27 @@
 #include <string.h>
 #include <unistd.h>
 
+/* Databases stream through pipes in megabyte chunks; Linux's default 64 KiB
+ * pipe makes each chunk cost a dozen context switches.  A hint only. */
+static void widen_pipe(int fd)
+{
+#ifdef F_SETPIPE_SZ
+    struct stat st;
+    if (fstat(fd, &st) == 0 && S_ISFIFO(st.st_mode))
+        (void)fcntl(fd, F_SETPIPE_SZ, 1 << 20);
+#else
+    (void)fd;
+#endif
+}
+
 void hk_cli_init(hk_tool *tool, const char *name, int argc, char **argv)
 {
     tool->name = name;
     tool->argc = argc;
     tool->argv = argv;
     signal(SIGPIPE, SIG_IGN);
+    widen_pipe(STDIN_FILENO);
+    widen_pipe(STDOUT_FILENO);
 }
 
 void hk_cli_error(const hk_tool *tool, const char *fmt, ...)

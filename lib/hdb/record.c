@@ -1,5 +1,9 @@
 /* record.c -- hdb_record: construction, attributes, names; hk_error helpers. */
+#define _DEFAULT_SOURCE   /* madvise */
 #include "hdb.h"
+#include "hdb_internal.h"
+
+#include <sys/mman.h>
 
 #include <stdarg.h>
 #include <stdlib.h>
@@ -113,8 +117,46 @@ uint64_t hdb_record_count(const hdb_record *rec)
     return n;
 }
 
+/* Payload memory.  Big payloads are aligned to 2 MiB and offered huge pages:
+ * reading a gigabyte into 4 KiB pages costs a quarter of a million page
+ * faults, which dominates the read time.  +1 keeps text NUL-terminated and
+ * makes an empty payload a valid pointer. */
+#define HUGE_PAYLOAD ((size_t)4 << 20)
+#define HUGE_ALIGN ((size_t)2 << 20)
+
+static void *payload_alloc(size_t nbytes, int zero)
+{
+    unsigned char *p = NULL;
+    if (nbytes < HUGE_PAYLOAD) {
+        if (zero)
+            return calloc(1, nbytes + 1);
+        p = malloc(nbytes + 1);
+    } else {
+        void *v = NULL;
+        if (posix_memalign(&v, HUGE_ALIGN, nbytes + 1) != 0)
+            return NULL;
+        p = v;
+#ifdef MADV_HUGEPAGE
+        madvise(p, nbytes + 1 - (nbytes + 1) % HUGE_ALIGN, MADV_HUGEPAGE);   /* a hint only */
+#endif
+    }
+    if (!p)
+        return NULL;
+    if (zero)
+        memset(p, 0, nbytes + 1);
+    else
+        p[nbytes] = 0;
+    return p;
+}
+
 int hdb_record_new(hdb_record **out, const char *name, hdb_type type, int ndims,
                    const uint64_t *dims, hk_error *err)
+{
+    return hdb_record_alloc(out, name, type, ndims, dims, 1, err);
+}
+
+int hdb_record_alloc(hdb_record **out, const char *name, hdb_type type, int ndims,
+                     const uint64_t *dims, int zero, hk_error *err)
 {
     *out = NULL;
     int rc = hdb_name_check(name, err);
@@ -142,8 +184,7 @@ int hdb_record_new(hdb_record **out, const char *name, hdb_type type, int ndims,
     for (int i = 0; i < ndims; i++)
         rec->dims[i] = dims[i];
     rec->nbytes = count * esize;
-    /* +1 keeps text NUL-terminated and makes an empty payload a valid pointer */
-    rec->data = calloc(1, (size_t)rec->nbytes + 1);
+    rec->data = payload_alloc((size_t)rec->nbytes, zero);
     if (!rec->name || !rec->data) {
         hdb_record_free(rec);
         return hk_fail(err, HK_ENOMEM, "record '%s': out of memory for %llu bytes", name,

@@ -1,6 +1,7 @@
 /* stream.c -- reading and writing HDB streams front to back (see
  * share/doc/hdb-format.md for every byte handled here). */
 #include "hdb.h"
+#include "hdb_internal.h"
 
 #include <errno.h>
 #include <math.h>
@@ -371,6 +372,9 @@ static int parse_header(hdb_reader *rd, hk_error *err)
                            info->name);
         count *= info->dims[i];
     }
+    if (info->type == HDB_TEXT && info->ndims != 1)
+        return hk_fail(err, HK_EFORMAT, RECFMT " '%s': a text record needs exactly one "
+                       "dimension, it has %d", RECARG, info->name, info->ndims);
     if (count > UINT64_MAX / esize || count * esize != info->nbytes)
         return hk_fail(err, HK_EFORMAT,
                        RECFMT " '%s': payload of %llu bytes does not match its dimensions "
@@ -535,8 +539,8 @@ int hdb_reader_load(hdb_reader *rd, hdb_record **out, hk_error *err)
     if (rd->state != AT_PAYLOAD)
         return hk_fail(err, HK_EINVAL, "%s: reader used out of order", rd->label);
     hdb_record *rec;
-    int rc = hdb_record_new(&rec, rd->info.name, rd->info.type, rd->info.ndims, rd->info.dims,
-                            err);
+    int rc = hdb_record_alloc(&rec, rd->info.name, rd->info.type, rd->info.ndims,
+                              rd->info.dims, 0, err);
     if (rc)
         return hk_fail_prefix(err, rc, RECFMT, RECARG);
     for (size_t i = 0; i < rd->info.nattrs && !rc; i++)
@@ -704,10 +708,52 @@ int hdb_writer_put(hdb_writer *wr, const hdb_record *rec, hk_error *err)
     return rc;
 }
 
+/* Pass-through of a text record: loaded and checked like any text, then
+ * written with the same header bytes, so the copy is still byte for byte. */
+static int copy_text(hdb_reader *rd, hdb_writer *wr, hk_error *err)
+{
+    unsigned char *hdr = malloc(rd->hdr_len);
+    if (!hdr)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    size_t hlen = rd->hdr_len;
+    memcpy(hdr, rd->hdr, hlen);
+    hdb_record *rec;
+    int rc = hdb_reader_load(rd, &rec, err);
+    if (rc) {
+        free(hdr);
+        return rc;
+    }
+    unsigned char hash[8];
+    put64(hash, XXH64(hdr, hlen, 0));
+    rc = write_bytes(wr, hdr, hlen, err);
+    if (!rc)
+        rc = write_bytes(wr, hash, 8, err);
+    if (!rc)
+        rc = write_bytes(wr, rec->data, (size_t)rec->nbytes, err);
+    XXH64_state_t *st = rc ? NULL : XXH64_createState();
+    if (!rc && !st)
+        rc = hk_fail(err, HK_ENOMEM, "out of memory");
+    if (!rc) {
+        XXH64_reset(st, 0);
+        XXH64_update(st, hdr, hlen);
+        XXH64_update(st, rec->data, (size_t)rec->nbytes);
+        put64(hash, XXH64_digest(st));
+        rc = write_bytes(wr, hash, 8, err);
+    }
+    XXH64_freeState(st);
+    free(hdr);
+    hdb_record_free(rec);
+    if (!rc)
+        wr->count++;
+    return rc;
+}
+
 int hdb_reader_copy(hdb_reader *rd, hdb_writer *wr, hk_error *err)
 {
     if (rd->state != AT_PAYLOAD)
         return hk_fail(err, HK_EINVAL, "%s: reader used out of order", rd->label);
+    if (rd->info.type == HDB_TEXT)   /* small: load it, so its UTF-8 is checked */
+        return copy_text(rd, wr, err);
     unsigned char hash[8];
     put64(hash, XXH64(rd->hdr, rd->hdr_len, 0));
     int rc = write_bytes(wr, rd->hdr, rd->hdr_len, err);

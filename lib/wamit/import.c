@@ -337,6 +337,12 @@ static int check_bodies(const wi_run *run, wi_inputs *in, hk_error *err)
     if (run->nbody > 1000)
         return hk_fail(err, HK_EINVAL, "%zu bodies (%s): at most 1000 are supported",
                        run->nbody, run->nbody_src);
+    /* A stray large mode index in a sparse file would otherwise ask for
+     * gigabytes of 6N x 6N matrices: many bodies must be declared. */
+    if (!in->nbody && !in->out_bodies && run->nbody > 20)
+        return hk_fail(err, HK_EINVAL, "a mode index of up to %zu implies %zu bodies; "
+                       "for more than 20 bodies give the .pot (NBODY) or the .out",
+                       6 * run->nbody, run->nbody);
     if (!wi_inputs_body(in, run->nbody))
         return hk_fail(err, HK_ENOMEM, "out of memory");
     for (size_t k = 0; k < run->nbody; k++) {

@@ -91,10 +91,10 @@ static void test_round_trip(void)
     for (size_t i = 0; back && i < set->n; i++)
         CHECK(records_equal(set->recs[i], back->recs[i]));
     /* writing what was read gives the same bytes */
-    unsigned char *buf2;
-    size_t len2;
+    unsigned char *buf2 = NULL;
+    size_t len2 = 0;
     CHECK(back && to_memory(back, &buf2, &len2) == 0);
-    CHECK(len2 == len && memcmp(buf, buf2, len) == 0);
+    CHECK(buf2 && len2 == len && memcmp(buf, buf2, len) == 0);
     free(buf2);
     free(buf);
     hdb_set_free(set);

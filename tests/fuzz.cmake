@@ -1,0 +1,53 @@
+# Fuzz targets (tests/fuzz/).  One source per target, fuzz_*.c, with the
+# libFuzzer entry point LLVMFuzzerTestOneInput():
+#   -DHK_FUZZ=ON (clang): libFuzzer executables, to run by hand or from
+#                         .ci/run (see tests/fuzz/README.md)
+#   otherwise:            the same sources linked with replay_main.c, and
+#                         one ctest per target replaying its whole corpus
+#                         tests/fuzz/corpus/<target>/, so the corpus is a
+#                         regression suite under gcc and under HK_SANITIZE.
+set(HK_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+
+function(hk_fuzz_target name source)
+  cmake_parse_arguments(F "" "" "DEFINES;LIBS" ${ARGN})
+  if(HK_FUZZ)
+    set(exe ${name})
+    add_executable(${exe} fuzz/${source} fuzz/fuzz_common.c)
+    target_compile_options(${exe} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+  else()
+    set(exe replay_${name})
+    add_executable(${exe} fuzz/${source} fuzz/fuzz_common.c fuzz/replay_main.c)
+    add_test(NAME fuzz.${name} COMMAND ${exe} ${HK_FUZZ_DIR}/corpus/${name})
+  endif()
+  target_include_directories(${exe} PRIVATE ${HK_FUZZ_DIR})
+  target_compile_definitions(${exe} PRIVATE ${F_DEFINES})
+  target_link_libraries(${exe} PRIVATE ${F_LIBS})
+  set_property(GLOBAL APPEND PROPERTY HK_FUZZ_TARGETS ${name})
+endfunction()
+
+hk_fuzz_target(fuzz_hdb fuzz_hdb.c LIBS hk_hdb)
+
+# One WAMIT target per parser; the extension picks it.  .2 shares the .3
+# parser, .7 and .8 share the .9 one.
+if(TARGET hk_wamit)
+  foreach(ext IN ITEMS 1 3 4 9 hst 12d 12s out frc pot cfg)
+    hk_fuzz_target(fuzz_wamit_${ext} fuzz_wamit.c
+                   DEFINES "FUZZ_EXT=\".${ext}\"" LIBS hk_wamit hk_hdb)
+  endforeach()
+endif()
+
+# `cmake --build build-fuzz --target fuzz` builds all fuzzers; .ci/run reads
+# the list of targets from build-fuzz/fuzz-targets.txt.
+get_property(hk_fuzz_list GLOBAL PROPERTY HK_FUZZ_TARGETS)
+if(HK_FUZZ)
+  add_custom_target(fuzz DEPENDS ${hk_fuzz_list})
+  string(REPLACE ";" "\n" hk_fuzz_lines "${hk_fuzz_list}")
+  file(WRITE ${CMAKE_BINARY_DIR}/fuzz-targets.txt "${hk_fuzz_lines}\n")
+endif()
+
+# Writes the HDB seed streams (tests/fuzz/README.md); built on request only.
+if(NOT HK_FUZZ)
+  add_executable(fuzz_mkseeds EXCLUDE_FROM_ALL fuzz/mkseeds.c)
+  target_link_libraries(fuzz_mkseeds PRIVATE hk_hdb)
+endif()
