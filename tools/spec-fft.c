@@ -1,0 +1,250 @@
+/* spec-fft -- Welch spectra, spectral moments and statistics of the time
+ * series in an HDB stream.  See spec-fft(1) and share/doc/signal.md. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "hdb.h"
+#include "hk_signal.h"
+
+static const char usage_text[] =
+    "Usage: spec-fft [options] [IN] > OUT.hdb\n"
+    "Welch spectral densities (one-sided, per rad/s), spectral moments and statistics\n"
+    "of the time series ts/... of an HDB stream (IN, default stdin), sampled at the\n"
+    "uniform times ts/time.  All input records pass through; spectrum/omega,\n"
+    "spectrum/NAME, spectrum_moments/NAME and ts_stats/NAME are added for each ts/NAME.\n"
+    "\n"
+    "Options:\n"
+    "  -o FILE            write to FILE (atomically) instead of stdout\n"
+    "      --segment N    samples per segment, >= 2 (default 2048)\n"
+    "      --overlap F    overlap of consecutive segments, fraction in [0, 1)\n"
+    "                     (default 0.5; floor(F N) samples)\n"
+    "      --window W     bartlett, hann or rect (default bartlett; periodic forms)\n"
+    "      --record NAME  only this time series (ts/NAME or NAME); repeatable\n"
+    "      --help         this help\n"
+    "      --version      the version\n"
+    "\n"
+    "Exit status: 0 success, 1 failure, 2 usage error.\n";
+
+typedef struct args {
+    const char *in, *out;
+    hk_welch_options opt;
+    const char **names;
+    size_t nnames;
+} args;
+
+/* Option value: "--segment=512" or "--segment 512". */
+static const char *value_of(int argc, char **argv, int *i, const char *name)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) == 0 && a[n] == '=')
+        return a + n + 1;
+    if (strcmp(a, name) == 0 && *i + 1 < argc)
+        return argv[++*i];
+    return NULL;
+}
+
+static int is_opt(const char *a, const char *name)
+{
+    size_t n = strlen(name);
+    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
+}
+
+static int parse_segment(const hk_tool *tool, const char *v, size_t *n)
+{
+    if (!v)
+        return hk_cli_usage(tool, "--segment needs a value");
+    char *end;
+    errno = 0;
+    unsigned long long k = strtoull(v, &end, 10);
+    if (v[0] < '0' || v[0] > '9' || *end != 0 || errno == ERANGE)
+        return hk_cli_usage(tool, "--segment: '%s' is not a whole number", v);
+    if (k < 2)
+        return hk_cli_usage(tool, "--segment %s: a segment needs at least 2 samples", v);
+    *n = (size_t)k;
+    return 0;
+}
+
+static int parse_overlap(const hk_tool *tool, const char *v, double *f)
+{
+    if (!v)
+        return hk_cli_usage(tool, "--overlap needs a value");
+    if (hk_parse_double(v, f, 0) != 0 || !(*f >= 0.0 && *f < 1.0))
+        return hk_cli_usage(tool, "--overlap %s: expected a fraction in [0, 1)", v);
+    return 0;
+}
+
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+{
+    const char *s = argv[*i];
+    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+        a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
+                                      : value_of(argc, argv, i, "--output");
+        return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
+    }
+    if (is_opt(s, "--segment"))
+        return parse_segment(tool, value_of(argc, argv, i, "--segment"), &a->opt.segment);
+    if (is_opt(s, "--overlap"))
+        return parse_overlap(tool, value_of(argc, argv, i, "--overlap"), &a->opt.overlap);
+    if (is_opt(s, "--window")) {
+        const char *v = value_of(argc, argv, i, "--window");
+        if (!v || hk_window_parse(v, &a->opt.window) != HK_OK)
+            return hk_cli_usage(tool, "--window: expected bartlett, hann or rect");
+        return 0;
+    }
+    if (is_opt(s, "--record")) {
+        const char *v = value_of(argc, argv, i, "--record");
+        if (!v || !*v)
+            return hk_cli_usage(tool, "--record needs a record name");
+        a->names[a->nnames++] = v;
+        return 0;
+    }
+    return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+/* Returns -1 to go on, or an exit code. */
+static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
+{
+    memset(a, 0, sizeof *a);
+    hk_welch_options_init(&a->opt);
+    a->names = malloc((size_t)argc * sizeof *a->names);
+    if (!a->names) {
+        hk_cli_error(tool, "out of memory");
+        return HK_EXIT_FAILURE;
+    }
+    int only_paths = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!only_paths && strcmp(s, "--help") == 0) {
+            fputs(usage_text, stdout);
+            return HK_EXIT_OK;
+        }
+        if (!only_paths && strcmp(s, "--version") == 0)
+            return hk_cli_version(tool);
+        if (!only_paths && strcmp(s, "--") == 0) {
+            only_paths = 1;
+            continue;
+        }
+        if (!only_paths && s[0] == '-' && s[1] != 0) {
+            int rc = parse_option(tool, argc, argv, &i, a);
+            if (rc)
+                return rc;
+            continue;
+        }
+        if (a->in)
+            return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
+        a->in = s;
+    }
+    return -1;
+}
+
+/* Pass-through: every input record goes out unchanged except the ones this
+ * tool recomputes (the spectrum groups), which are dropped so that names
+ * stay unique.  The ts/ records are loaded on the way (and written from
+ * memory: the encoding is canonical, so the bytes are the same) because
+ * the spectra need them after the whole stream has been read. */
+static int pass_through(hdb_reader *rd, hdb_writer *wr, hdb_set *ts,
+                        unsigned long long *nhistory, hk_error *err)
+{
+    const hdb_record *info;
+    int rc;
+    while ((rc = hdb_reader_next(rd, &info, err)) == 1) {
+        if (hdb_is_history(info->name))
+            ++*nhistory;
+        if (hk_is_spectrum_name(info->name)) {
+            rc = hdb_reader_skip(rd, err);
+        } else if (hk_is_ts_name(info->name)) {
+            hdb_record *rec;
+            rc = hdb_reader_load(rd, &rec, err);
+            if (!rc)
+                rc = hdb_writer_put(wr, rec, err);
+            if (!rc)
+                rc = hdb_set_put(ts, rec, err);
+            else
+                hdb_record_free(rec);
+        } else {
+            rc = hdb_reader_copy(rd, wr, err);
+        }
+        if (rc)
+            return rc;
+    }
+    return rc;
+}
+
+static int write_set(const hdb_set *set, hdb_writer *wr, hk_error *err)
+{
+    int rc = HK_OK;
+    for (size_t i = 0; !rc && i < set->n; i++)
+        rc = hdb_writer_put(wr, set->recs[i], err);
+    return rc;
+}
+
+/* Reads rd, writes wr: pass-through, then the spectra, then the history. */
+static int run(const hk_tool *tool, const args *a, hdb_reader *rd, const char *label,
+               hdb_writer *wr, hk_error *err)
+{
+    hdb_set *ts = NULL, *made = NULL;
+    unsigned long long nhistory = 0;
+    int rc = hdb_set_new(&ts, err);
+    if (!rc)
+        rc = hdb_set_new(&made, err);
+    if (!rc)
+        rc = pass_through(rd, wr, ts, &nhistory, err);
+    if (!rc)
+        rc = hk_spectra(ts, &a->opt, a->names, a->nnames, label, made, err);
+    if (!rc)
+        rc = write_set(made, wr, err);
+    if (!rc)
+        rc = hk_cli_history(tool, wr, nhistory, err);
+    if (!rc)
+        rc = hdb_writer_finish(wr, err);
+    hdb_set_free(made);
+    hdb_set_free(ts);
+    return rc;
+}
+
+static int spec_fft(const hk_tool *tool, const args *a, hk_error *err)
+{
+    FILE *fp;
+    const char *label;
+    int rc = hk_cli_open_input(a->in, &fp, &label, err);
+    if (rc)
+        return rc;
+    hdb_reader *rd = NULL;
+    hdb_writer *wr = NULL;
+    hk_output out;
+    rc = hdb_reader_open(&rd, fp, label, err);
+    if (!rc) {
+        rc = hk_output_open(&out, a->out, 1, err);
+        if (!rc) {
+            rc = hdb_writer_open(&wr, out.fp, out.label, err);
+            if (!rc)
+                rc = run(tool, a, rd, label, wr, err);
+            hdb_writer_free(wr);
+            if (!rc)
+                rc = hk_output_commit(&out, err);
+            else
+                hk_output_abort(&out);
+        }
+    }
+    hdb_reader_free(rd);
+    hk_cli_close_input(fp);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    hk_tool tool;
+    hk_cli_init(&tool, "spec-fft", argc, argv);
+    args a;
+    int code = parse_args(&tool, argc, argv, &a);
+    if (code < 0) {
+        hk_error err;
+        code = hk_cli_finish(&tool, spec_fft(&tool, &a, &err), &err);
+    }
+    free(a.names);
+    return code;
+}
