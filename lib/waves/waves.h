@@ -1,0 +1,246 @@
+/*
+ * waves.h -- irregular waves and their slow-drift loads: wave spectra,
+ * frequency binning into components, a portable random-number generator,
+ * and difference-frequency QTFs (Newman's approximation, interpolation of a
+ * full QTF, the O(N) slow-drift force).  The method, the conventions and the
+ * records are in share/doc/waves.md.
+ *
+ * Units: radian frequencies in rad/s, spectra S(w) in m^2 s/rad (variance
+ * per rad/s), headings in degrees (direction of travel, share/doc/
+ * conventions.md), phases in radians, QTFs in N/m^2 (moments N m/m^2).
+ *
+ * Errors: functions return HK_OK or a negative hk_status and fill an
+ * hk_error naming the option, file:line or record.  Nothing here prints,
+ * exits or keeps global state; the generator's state is in an hk_rng the
+ * caller owns.
+ *
+ * Ownership: structs filled by a function own their arrays until the
+ * matching _free(); table views (hk_drift_table, hk_qtf_table) borrow theirs.
+ */
+#ifndef HYDROKIT_WAVES_H
+#define HYDROKIT_WAVES_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "hdb.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HK_G_STANDARD 9.80665   /* m/s^2, when env/g is not given */
+
+/* ---- random numbers ---------------------------------------------------- */
+
+/* xoshiro256** 1.0 (Blackman & Vigna 2018), state filled from one 64-bit
+ * seed by four successive SplitMix64 outputs (Steele et al. 2014).  Integer
+ * arithmetic only, so the sequence is the same on every platform and
+ * compiler. */
+typedef struct hk_rng {
+    uint64_t s[4];
+} hk_rng;
+
+void hk_rng_seed(hk_rng *rng, uint64_t seed);
+/* The next 64-bit output. */
+uint64_t hk_rng_next(hk_rng *rng);
+/* A double in [0, 1): the top 53 bits of the next output times 2^-53. */
+double hk_rng_uniform(hk_rng *rng);
+
+/* ---- spectra ----------------------------------------------------------- */
+
+typedef enum hk_spectrum_kind {
+    HK_SPECTRUM_JONSWAP = 1,
+    HK_SPECTRUM_PM,        /* Pierson-Moskowitz in the Hs, Tp (Bretschneider) form */
+    HK_SPECTRUM_ISSC,      /* the same shape, given by the mean period T1 */
+    HK_SPECTRUM_TMA,       /* JONSWAP times the finite-depth factor phi(w, h) */
+    HK_SPECTRUM_TABLE      /* tabulated S(w), linear between points, 0 outside */
+} hk_spectrum_kind;
+
+typedef struct hk_spectrum {
+    hk_spectrum_kind kind;
+    double hs;         /* significant wave height Hm0 = 4 sqrt(m0), m */
+    double tp;         /* peak period, s (ISSC: derived from t1) */
+    double t1;         /* ISSC mean period T1 = 2 pi m0/m1, s (0: use tp) */
+    double gamma;      /* JONSWAP/TMA peak enhancement (default 3.3) */
+    double sigma_a;    /* JONSWAP width below the peak (default 0.07) */
+    double sigma_b;    /* JONSWAP width above the peak (default 0.09) */
+    double depth;      /* TMA water depth, m (INFINITY: deep water) */
+    double g;          /* m/s^2 */
+    double scale;      /* set by hk_spectrum_prepare: factor on the shape
+                          that makes m0 = hs^2/16 (table: on the ordinates) */
+    size_t n;          /* table points */
+    double *w, *s;     /* owned table, n each, w ascending */
+} hk_spectrum;
+
+/* Defaults: gamma 3.3, sigmas 0.07/0.09, deep water, standard gravity, no
+ * table, hs = tp = 0 (to be set). */
+void hk_spectrum_init(hk_spectrum *sp, hk_spectrum_kind kind);
+void hk_spectrum_free(hk_spectrum *sp);
+
+/* Reads a table: two numbers per line, w [rad/s] and S [m^2 s/rad]; '#'
+ * starts a comment; blank lines are skipped.  Errors name label:line.  The
+ * kind becomes HK_SPECTRUM_TABLE. */
+int hk_spectrum_read_table(hk_spectrum *sp, FILE *fp, const char *label,
+                           hk_error *err);
+
+/* Checks the parameters and computes sp->scale.  Analytic spectra are
+ * scaled so that m0 = hs^2/16 exactly (up to the quadrature, about 1e-12);
+ * a table is scaled to hs when hs > 0, else kept as it is (scale 1). */
+int hk_spectrum_prepare(hk_spectrum *sp, hk_error *err);
+
+/* S(w) in m^2 s/rad, after hk_spectrum_prepare; 0 for w <= 0. */
+double hk_spectrum_eval(const hk_spectrum *sp, double w);
+/* The integral of S over [w1, w2] (w2 may be INFINITY); 0 <= w1 < w2. */
+double hk_spectrum_integral(const hk_spectrum *sp, double w1, double w2);
+/* The integral over (0, inf): hs^2/16 for analytic spectra. */
+double hk_spectrum_m0(const hk_spectrum *sp);
+/* The name used in messages and attributes: "jonswap", "pm", ... */
+const char *hk_spectrum_name(hk_spectrum_kind kind);
+
+/* ISSC: T1/Tp = 1/((5/4)^(1/4) Gamma(3/4)) = 0.77177... for the
+ * Bretschneider shape (from m1/m0 = (5/4)^(1/4) Gamma(3/4) wp). */
+double hk_issc_t1_over_tp(void);
+/* Linear-wave number k of dispersion w^2 = g k tanh(k h) (h may be INFINITY). */
+double hk_wavenumber(double w, double h, double g);
+/* The TMA depth factor phi(w, h) = tanh^2(kh) / (1 + 2kh/sinh(2kh))
+ * (Kitaigorodskii et al. 1975; Bouws et al. 1985); 1 in deep water. */
+double hk_tma_phi(double w, double h, double g);
+
+/* ---- components -------------------------------------------------------- */
+
+typedef enum hk_bin_mode {
+    HK_BINS_EQUAL_FREQUENCY = 1,
+    HK_BINS_EQUAL_ENERGY
+} hk_bin_mode;
+
+typedef struct hk_binning {
+    hk_bin_mode mode;
+    size_t nbins;            /* frequency bins, >= 1 */
+    double w1, w2;           /* the band, rad/s, 0 <= w1 < w2 */
+    int jitter;              /* component frequency uniform inside its bin */
+    int random_amplitude;    /* Rayleigh amplitudes (Tucker et al. 1984) */
+    double heading;          /* mean direction of travel, deg */
+    double spreading;        /* cos-2s exponent s; 0 = long-crested */
+    size_t ndirections;      /* directions when spreading > 0 (else 1) */
+    uint64_t seed;
+} hk_binning;
+
+/* Defaults: equal frequency, 1 bin, no jitter, fixed amplitudes,
+ * heading 0, long-crested, seed 1; w1 = w2 = 0 (to be set). */
+void hk_binning_init(hk_binning *b);
+
+typedef struct hk_components {
+    size_t n;                   /* nbins * ndirections */
+    double *omega;              /* owned [n], rad/s, bin by bin */
+    double *amplitude;          /* owned [n], m */
+    double *phase;              /* owned [n], rad, in [0, 2 pi) */
+    double *heading;            /* owned [n], deg */
+    double m0;                  /* the spectrum's integral over (0, inf), m^2 */
+    double m0_band;             /* its integral over [w1, w2], m^2 */
+    double m0_components;       /* sum of amplitude^2/2, m^2 */
+    double repetition_period;   /* 2 pi/dw for equal bins at their centres,
+                                   else INFINITY (no exact repeat), s */
+} hk_components;
+
+/* Draws the components.  Random numbers are taken in this order: for each
+ * frequency bin (ascending), one jitter draw (when jitter), then for each
+ * direction one phase draw and, with random_amplitude, one amplitude draw.
+ * Fills out (owned; hk_components_free). */
+int hk_components_make(const hk_spectrum *sp, const hk_binning *b,
+                       hk_components *out, hk_error *err);
+void hk_components_free(hk_components *c);
+
+/* cos-2s spreading D(b) = G(s) cos^(2s)(b/2), |b| <= 180 deg, on n equal
+ * direction bins centred on 0 (offsets in deg): weights[k] = the integral of
+ * D over bin k; they sum to 1. */
+int hk_spreading_weights(double s, size_t n, double *offset_deg, double *weights,
+                         hk_error *err);
+
+/* ---- second-order difference-frequency loads -------------------------- */
+
+typedef enum hk_qtf_form {
+    HK_QTF_ARITHMETIC = 1,  /* T_ij = (T_ii + T_jj)/2 (Newman 1974) */
+    HK_QTF_STANDING         /* T_ij = s sqrt(T_ii T_jj) when T_ii, T_jj have
+                               the same sign s, else 0 (the sign-split
+                               geometric mean; Standing et al. 1987) */
+} hk_qtf_form;
+
+/* A borrowed view of a real table data[nb][nw][nm] on heading[nb] (deg) and
+ * omega[nw] (rad/s): hydro/drift and its variants.  name is the record name
+ * for messages. */
+typedef struct hk_drift_table {
+    const char *name;                       /* e.g. "hydro/drift" */
+    const char *heading_name, *omega_name;  /* e.g. "hydro/heading" */
+    size_t nb, nw, nm;
+    const double *heading, *omega, *data;
+} hk_drift_table;
+
+/* A borrowed view of a complex table data[nh][nq][nq][nm] (interleaved
+ * re, im), hydro/qtf_diff on hydro/qtf_heading and hydro/qtf_omega. */
+typedef struct hk_qtf_table {
+    const char *name;
+    const char *heading_name, *omega_name;
+    size_t nh, nq, nm;
+    const double *heading, *omega, *data;
+} hk_qtf_table;
+
+/* Checks a table: at least two frequencies, ascending axes, finite data. */
+int hk_drift_table_check(const hk_drift_table *t, hk_error *err);
+int hk_qtf_table_check(const hk_qtf_table *t, hk_error *err);
+
+/* Linear interpolation in frequency and heading: out[n][nm] at omega[n].
+ * A heading or frequency outside the data is an error (a heading is also
+ * tried shifted by +-360 deg). */
+int hk_drift_interp(const hk_drift_table *t, double heading, size_t n,
+                    const double *omega, double *out, hk_error *err);
+
+/* Bilinear interpolation in (w_i, w_j), linear in heading: out c128
+ * [n][n][nm] (interleaved).  The result is Hermitian when the table is. */
+int hk_qtf_interp(const hk_qtf_table *t, double heading, size_t n,
+                  const double *omega, double *out, hk_error *err);
+/* Re of the same interpolation on the diagonal (w_i, w_i): out [n][nm]. */
+int hk_qtf_interp_diagonal(const hk_qtf_table *t, double heading, size_t n,
+                           const double *omega, double *out, hk_error *err);
+
+/* Newman's off-diagonal value from two diagonal values. */
+double hk_newman_value(hk_qtf_form form, double tii, double tjj);
+/* The Newman matrix: out c128 [n][n][nm] from diag [n][nm]. */
+void hk_newman_matrix(hk_qtf_form form, size_t n, size_t nm, const double *diag,
+                      double *out);
+
+/* The slow-drift force (mean included) of one mode at time t in O(n), for
+ * components of amplitude a, frequency omega and phase phase (theta_i =
+ * omega_i t + phase_i) and diagonal values diag[i * stride]:
+ *   arithmetic: F = Re[P conj(Q)], P = sum a_i T_ii e^{i theta_i},
+ *               Q = sum a_j e^{i theta_j};
+ *   standing:   F = |P+|^2 - |P-|^2, P+- = sum_{+-T_ii > 0} a_i sqrt(+-T_ii) e^{i theta_i}.
+ * Both equal the double sum F = sum_i sum_j a_i a_j T_ij cos(theta_i - theta_j)
+ * with the Newman T_ij; the mean is sum a_i^2 T_ii (share/doc/waves.md). */
+double hk_slow_drift_force(hk_qtf_form form, size_t n, const double *a,
+                           const double *omega, const double *phase,
+                           const double *diag, size_t stride, double t);
+
+/* The same force from a complex QTF matrix by the O(n^2) double sum
+ *   F = Re sum_i sum_j a_i a_j T_ij e^{i(theta_i - theta_j)},
+ * with T_ij at qtf[2 * ((i n + j) stride)] (re) and the next double (im). */
+double hk_qtf_force_direct(size_t n, const double *a, const double *omega,
+                           const double *phase, const double *qtf, size_t stride,
+                           double t);
+
+/* Long-time mean and standard deviation of that force, exact for the given
+ * phases: pairs are grouped by their difference frequency (equal within
+ * 1e-9 relative), F = C_0 + sum_k 2 |C_k| cos(...), std^2 = 2 sum |C_k|^2.
+ * qtf as for hk_qtf_force_direct, or NULL for Newman's form from diag
+ * [i * stride].  O(n^2 log n) time, O(n^2) memory. */
+int hk_qtf_force_stats(size_t n, const double *a, const double *omega,
+                       const double *phase, const double *qtf,
+                       hk_qtf_form form, const double *diag, size_t stride,
+                       double *mean, double *std, hk_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HYDROKIT_WAVES_H */

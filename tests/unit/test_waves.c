@@ -1,0 +1,453 @@
+/* test_waves.c -- lib/waves: the generator's golden values, spectra and
+ * their integrals, binning, phases, jitter, spreading, the O(n) slow-drift
+ * force against the double sum, its statistics, drift interpolation. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "waves.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* Golden values, computed independently with Python's unbounded integers:
+ *
+ *   M = (1 << 64) - 1
+ *   def splitmix(x):
+ *       x = (x + 0x9E3779B97F4A7C15) & M; z = x
+ *       z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & M
+ *       z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & M
+ *       return x, z ^ (z >> 31)
+ *   rotl = lambda x, k: ((x << k) | (x >> (64 - k))) & M
+ *   def xoshiro(seed, n):
+ *       s = []; x = seed
+ *       for _ in range(4): x, z = splitmix(x); s.append(z)
+ *       for _ in range(n):
+ *           r = (rotl((s[1] * 5) & M, 7) * 9) & M; t = (s[1] << 17) & M
+ *           s[2] ^= s[0]; s[3] ^= s[1]; s[1] ^= s[2]; s[0] ^= s[3]
+ *           s[2] ^= t; s[3] = rotl(s[3], 45)
+ *           yield r
+ *   [hex(r) for r in xoshiro(1, 4)]; ((next(xoshiro(1, 1)) >> 11) * 2**-53).hex()
+ */
+static void test_rng_golden(void)
+{
+    static const struct { uint64_t seed, v[4]; double u0; } gold[] = {
+        {0, {UINT64_C(0x99ec5f36cb75f2b4), UINT64_C(0xbf6e1f784956452a),
+             UINT64_C(0x1a5f849d4933e6e0), UINT64_C(0x6aa594f1262d2d2c)}, 0x1.33d8be6d96ebep-1},
+        {1, {UINT64_C(0xb3f2af6d0fc710c5), UINT64_C(0x853b559647364cea),
+             UINT64_C(0x92f89756082a4514), UINT64_C(0x642e1c7bc266a3a7)}, 0x1.67e55eda1f8e2p-1},
+        {12345, {UINT64_C(0xbe6a36374160d49b), UINT64_C(0x214aaa0637a688c6),
+                 UINT64_C(0xf69d16de9954d388), UINT64_C(0x0c60048c4e96e033)},
+         0x1.7cd46c6e82c1ap-1},
+    };
+    for (size_t k = 0; k < sizeof gold / sizeof gold[0]; k++) {
+        hk_rng r;
+        hk_rng_seed(&r, gold[k].seed);
+        for (int i = 0; i < 4; i++)
+            CHECK(hk_rng_next(&r) == gold[k].v[i]);
+        hk_rng_seed(&r, gold[k].seed);
+        CHECK(hk_rng_uniform(&r) == gold[k].u0);   /* bit for bit */
+    }
+    /* uniform draws stay in [0, 1) and average 1/2 */
+    hk_rng r;
+    hk_rng_seed(&r, 99);
+    double sum = 0.0, lo = 1.0, hi = 0.0;
+    for (int i = 0; i < 100000; i++) {
+        double u = hk_rng_uniform(&r);
+        sum += u;
+        lo = fmin(lo, u);
+        hi = fmax(hi, u);
+    }
+    CHECK(lo >= 0.0 && hi < 1.0);
+    CHECK(fabs(sum / 100000 - 0.5) < 0.005);
+}
+
+/* An independent integral: the trapezoid on a fine linear grid. */
+static double trapezoid(const hk_spectrum *sp, double a, double b, int n)
+{
+    double h = (b - a) / n, sum = 0.5 * (hk_spectrum_eval(sp, a) + hk_spectrum_eval(sp, b));
+    for (int i = 1; i < n; i++)
+        sum += hk_spectrum_eval(sp, a + i * h);
+    return sum * h;
+}
+
+static double peak_of(const hk_spectrum *sp)
+{
+    double best = 0, wbest = 0;
+    for (int i = 1; i < 200000; i++) {
+        double w = 0.1 + i * 1e-5, s = hk_spectrum_eval(sp, w);
+        if (s > best) {
+            best = s;
+            wbest = w;
+        }
+    }
+    return wbest;
+}
+
+static void make(hk_spectrum *sp, hk_spectrum_kind kind, double hs, double tp)
+{
+    hk_error err;
+    hk_spectrum_init(sp, kind);
+    sp->hs = hs;
+    sp->tp = tp;
+    if (kind == HK_SPECTRUM_TMA)
+        sp->depth = 22.68;
+    CHECK(hk_spectrum_prepare(sp, &err) == HK_OK);
+}
+
+static void test_spectra(void)
+{
+    const hk_spectrum_kind kinds[] = {HK_SPECTRUM_JONSWAP, HK_SPECTRUM_PM, HK_SPECTRUM_ISSC,
+                                      HK_SPECTRUM_TMA};
+    for (size_t k = 0; k < 4; k++) {
+        hk_spectrum sp;
+        make(&sp, kinds[k], 2.6, 10.0);
+        double m0 = 2.6 * 2.6 / 16;
+        CHECK_NEAR(hk_spectrum_m0(&sp), m0, 1e-12);
+        CHECK_NEAR(trapezoid(&sp, 0.05, 40.0, 400000), m0, 1e-6);
+        if (kinds[k] != HK_SPECTRUM_TMA)   /* TMA's depth factor moves the peak */
+            CHECK_NEAR(peak_of(&sp), 2 * M_PI / 10.0, 2e-4);
+        hk_spectrum_free(&sp);
+    }
+    /* gamma 1 is Pierson-Moskowitz; the JONSWAP scale is near 1 - 0.287 ln gamma */
+    hk_spectrum j, p;
+    make(&p, HK_SPECTRUM_PM, 3.0, 8.0);
+    hk_spectrum_init(&j, HK_SPECTRUM_JONSWAP);
+    j.hs = 3.0, j.tp = 8.0, j.gamma = 1.0;
+    hk_error err;
+    CHECK(hk_spectrum_prepare(&j, &err) == HK_OK);
+    CHECK_NEAR(hk_spectrum_eval(&j, 0.9), hk_spectrum_eval(&p, 0.9), 1e-12);
+    j.gamma = 3.3;
+    CHECK(hk_spectrum_prepare(&j, &err) == HK_OK);
+    CHECK_NEAR(j.scale, 1 - 0.287 * log(3.3), 0.01);
+    /* TMA in deep water is JONSWAP, point for point */
+    hk_spectrum t;
+    hk_spectrum_init(&t, HK_SPECTRUM_TMA);
+    t.hs = 3.0, t.tp = 8.0, t.depth = INFINITY;
+    CHECK(hk_spectrum_prepare(&t, &err) == HK_OK);
+    for (double w = 0.3; w < 3; w += 0.1)
+        CHECK_NEAR(hk_spectrum_eval(&t, w), hk_spectrum_eval(&j, w), 1e-13);
+    t.depth = 5000;   /* deep enough: phi = 1 where the energy is */
+    CHECK(hk_spectrum_prepare(&t, &err) == HK_OK);
+    CHECK_NEAR(hk_spectrum_eval(&t, 0.785), hk_spectrum_eval(&j, 0.785), 1e-9);
+    /* ISSC: T1 = 2 pi m0/m1 */
+    hk_spectrum is;
+    hk_spectrum_init(&is, HK_SPECTRUM_ISSC);
+    is.hs = 2.0, is.t1 = 7.0;
+    CHECK(hk_spectrum_prepare(&is, &err) == HK_OK);
+    double m1 = 0, hstep = 1e-4;
+    for (double w = 0.05; w < 40; w += hstep)
+        m1 += w * hk_spectrum_eval(&is, w) * hstep;
+    CHECK_NEAR(2 * M_PI * hk_spectrum_m0(&is) / m1, 7.0, 1e-4);
+    CHECK_NEAR(hk_issc_t1_over_tp(), 0.7718, 1e-4);
+    /* bad parameters */
+    j.hs = -1;
+    CHECK(hk_spectrum_prepare(&j, &err) == HK_EINVAL && strstr(err.msg, "Hs"));
+    j.hs = 1, j.tp = 0;
+    CHECK(hk_spectrum_prepare(&j, &err) == HK_EINVAL && strstr(err.msg, "Tp"));
+}
+
+static void test_dispersion(void)
+{
+    double g = 9.80665, h = 22.68;
+    for (double w = 0.05; w < 3; w += 0.05) {
+        double k = hk_wavenumber(w, h, g);
+        CHECK_NEAR(g * k * tanh(k * h), w * w, 1e-13);
+    }
+    /* Kitaigorodskii's shallow limit phi -> w^2 h/(2 g), and deep water */
+    double w = 0.02;
+    CHECK_NEAR(hk_tma_phi(w, h, g), w * w * h / (2 * g), 1e-3);
+    CHECK_NEAR(hk_tma_phi(3.0, h, g), 1.0, 1e-12);
+    CHECK(hk_tma_phi(0.5, INFINITY, g) == 1.0);
+}
+
+static void test_table(void)
+{
+    const char text[] = "# w S\n0.2 0\n0.5 1.0  # peak\n\n0.8 0\n";
+    FILE *fp = fmemopen((void *)text, sizeof text - 1, "r");
+    hk_spectrum sp;
+    hk_error err;
+    hk_spectrum_init(&sp, HK_SPECTRUM_TABLE);
+    CHECK(hk_spectrum_read_table(&sp, fp, "s.txt", &err) == HK_OK);
+    fclose(fp);
+    CHECK(hk_spectrum_prepare(&sp, &err) == HK_OK);
+    CHECK_NEAR(hk_spectrum_m0(&sp), 0.3, 1e-14);
+    CHECK_NEAR(hk_spectrum_eval(&sp, 0.35), 0.5, 1e-14);
+    CHECK(hk_spectrum_eval(&sp, 0.9) == 0.0);
+    const char *bad[] = {"0.2 0\n0.1 1\n", "0.2 0\n0.3 -1\n", "0.2 0\n0.3 x\n",
+                         "0.2 0 4\n0.3 1\n", "0.2 1\n"};
+    const char *msg[] = {"s.txt:2: frequency 0.1", "s.txt:2: negative", "s.txt:2: expected two",
+                         "s.txt:1: expected two numbers, found more", "s.txt: 1 data line"};
+    for (int k = 0; k < 5; k++) {
+        fp = fmemopen((void *)bad[k], strlen(bad[k]), "r");
+        CHECK(hk_spectrum_read_table(&sp, fp, "s.txt", &err) == HK_EINVAL);
+        CHECK(strstr(err.msg, msg[k]) != NULL);
+        fclose(fp);
+    }
+    hk_spectrum_free(&sp);
+}
+
+static void components(const hk_spectrum *sp, hk_binning *b, hk_components *c)
+{
+    hk_error err;
+    int rc = hk_components_make(sp, b, c, &err);
+    CHECK(rc == HK_OK);
+    if (rc)
+        fprintf(stderr, "%s\n", err.msg);
+}
+
+static void test_binning(void)
+{
+    hk_spectrum sp;
+    make(&sp, HK_SPECTRUM_JONSWAP, 2.6, 10.0);
+    hk_binning b;
+    hk_binning_init(&b);
+    b.w1 = 0.425, b.w2 = 1.125;
+    double band = hk_spectrum_integral(&sp, b.w1, b.w2), prev_err = 0;
+    /* sum a^2/2 is the midpoint rule: the error falls as dw^2 */
+    for (size_t n = 100; n <= 800; n *= 2) {
+        hk_components c;
+        b.nbins = n;
+        components(&sp, &b, &c);
+        double e = fabs(c.m0_components - band);
+        CHECK(e < 0.5 * band * pow((b.w2 - b.w1) / n, 2) * 10);
+        if (prev_err > 0)
+            CHECK(prev_err / e > 3.5 && prev_err / e < 4.5);
+        prev_err = e;
+        CHECK_NEAR(c.repetition_period, 2 * M_PI * n / (b.w2 - b.w1), 1e-14);
+        hk_components_free(&c);
+    }
+    /* equal energy: equal amplitudes, sum exactly the band's energy */
+    b.mode = HK_BINS_EQUAL_ENERGY;
+    b.nbins = 15;
+    hk_components c;
+    components(&sp, &b, &c);
+    CHECK_NEAR(c.m0_components, band, 1e-12);
+    for (size_t i = 0; i < c.n; i++) {
+        CHECK_NEAR(c.amplitude[i], c.amplitude[0], 1e-14);
+        CHECK(c.omega[i] > b.w1 && c.omega[i] < b.w2 && (i == 0 || c.omega[i] > c.omega[i - 1]));
+    }
+    CHECK(isinf(c.repetition_period));
+    hk_components_free(&c);
+    hk_spectrum_free(&sp);
+}
+
+static void test_phases(void)
+{
+    hk_spectrum sp;
+    make(&sp, HK_SPECTRUM_JONSWAP, 2.6, 10.0);
+    hk_binning b;
+    hk_binning_init(&b);
+    b.w1 = 0.425, b.w2 = 1.125, b.nbins = 15, b.seed = 42;
+    hk_components c1, c2, c3;
+    components(&sp, &b, &c1);
+    components(&sp, &b, &c2);
+    b.seed = 43;
+    components(&sp, &b, &c3);
+    CHECK(memcmp(c1.phase, c2.phase, 15 * sizeof(double)) == 0);
+    int differ = 0;
+    for (int i = 0; i < 15; i++) {
+        differ += c1.phase[i] != c3.phase[i];
+        CHECK(c1.phase[i] >= 0 && c1.phase[i] < 2 * M_PI);
+    }
+    CHECK(differ == 15);
+    /* the first phase is 2 pi times the generator's first uniform */
+    hk_rng r;
+    hk_rng_seed(&r, 42);
+    CHECK(c1.phase[0] == 2 * M_PI * hk_rng_uniform(&r));
+    hk_components_free(&c1);
+    hk_components_free(&c2);
+    hk_components_free(&c3);
+    hk_spectrum_free(&sp);
+}
+
+static void test_jitter(void)
+{
+    hk_spectrum sp;
+    make(&sp, HK_SPECTRUM_JONSWAP, 2.6, 10.0);
+    hk_binning b;
+    hk_binning_init(&b);
+    b.w1 = 0.425, b.w2 = 1.125, b.nbins = 15, b.jitter = 1;
+    hk_components c;
+    components(&sp, &b, &c);
+    double dw = (b.w2 - b.w1) / 15;
+    CHECK(isinf(c.repetition_period));
+    /* inside their bins, and off any common grid: no difference frequency is a
+     * whole multiple of the smallest one (a repetition would need one) */
+    double dmin = INFINITY;
+    for (size_t i = 0; i < c.n; i++) {
+        CHECK(c.omega[i] >= b.w1 + i * dw && c.omega[i] < b.w1 + (i + 1) * dw);
+        if (i > 0)
+            dmin = fmin(dmin, c.omega[i] - c.omega[i - 1]);
+    }
+    int commensurate = 0;
+    for (size_t i = 1; i < c.n; i++) {
+        double r = (c.omega[i] - c.omega[0]) / dmin;
+        commensurate += fabs(r - round(r)) < 1e-6;
+    }
+    CHECK(commensurate <= 1);   /* only the pair that defines dmin */
+    hk_components_free(&c);
+    hk_spectrum_free(&sp);
+}
+
+static void test_spreading(void)
+{
+    double off[11], wt[11], sum = 0;
+    hk_error err;
+    CHECK(hk_spreading_weights(4.0, 11, off, wt, &err) == HK_OK);
+    for (int k = 0; k < 11; k++)
+        sum += wt[k];
+    CHECK_NEAR(sum, 1.0, 1e-14);
+    CHECK_NEAR(wt[0], wt[10], 1e-12);
+    CHECK(off[5] == 0.0 && wt[5] > wt[4]);
+    CHECK(hk_spreading_weights(0.0, 11, off, wt, &err) == HK_EINVAL);
+}
+
+/* Random components and diagonal values of both signs. */
+static void random_inputs(hk_rng *r, size_t n, double *a, double *w, double *ph, double *d)
+{
+    for (size_t i = 0; i < n; i++) {
+        a[i] = 0.1 + hk_rng_uniform(r);
+        w[i] = 0.3 + 1.2 * hk_rng_uniform(r);
+        ph[i] = 2 * M_PI * hk_rng_uniform(r);
+        d[i] = 1e5 * (hk_rng_uniform(r) - 0.3);
+    }
+}
+
+static void test_force(void)
+{
+    enum { N = 60 };
+    double a[N], w[N], ph[N], d[N], *t = malloc(2 * N * N * sizeof *t);
+    hk_rng r;
+    hk_rng_seed(&r, 2024);
+    double worst = 0;
+    for (int trial = 0; trial < 20; trial++) {
+        random_inputs(&r, N, a, w, ph, d);
+        for (int f = 0; f < 2; f++) {
+            hk_qtf_form form = f ? HK_QTF_STANDING : HK_QTF_ARITHMETIC;
+            hk_newman_matrix(form, N, 1, d, t);
+            double scale = 0;   /* sum |a_i a_j T_ij|, the size of the terms */
+            for (int i = 0; i < N; i++)
+                for (int j = 0; j < N; j++)
+                    scale += fabs(a[i] * a[j] * t[2 * (i * N + j)]);
+            for (double time = 0; time < 500; time += 37.3) {
+                double fast = hk_slow_drift_force(form, N, a, w, ph, d, 1, time);
+                double slow = hk_qtf_force_direct(N, a, w, ph, t, 1, time);
+                worst = fmax(worst, fabs(fast - slow) / scale);
+                CHECK(fabs(fast - slow) <= 1e-12 * scale);
+            }
+        }
+    }
+    printf("test_waves: O(n) against the double sum: worst |difference|/sum|terms| %.2e\n",
+           worst);
+    free(t);
+}
+
+/* The statistics against the time series over one repetition period. */
+static void test_stats(void)
+{
+    enum { N = 15 };
+    double a[N], w[N], ph[N], d[N];
+    hk_rng r;
+    hk_rng_seed(&r, 7);
+    random_inputs(&r, N, a, w, ph, d);
+    double dw = 0.05, mean0 = 0;
+    for (int i = 0; i < N; i++) {
+        w[i] = 0.4 + (i + 0.5) * dw;   /* a grid: F is periodic in 2 pi/dw */
+        mean0 += a[i] * a[i] * d[i];
+    }
+    for (int f = 0; f < 2; f++) {
+        hk_qtf_form form = f ? HK_QTF_STANDING : HK_QTF_ARITHMETIC;
+        double mean, std;
+        hk_error err;
+        CHECK(hk_qtf_force_stats(N, a, w, ph, NULL, form, d, 1, &mean, &std, &err) == HK_OK);
+        int m = 4096;
+        double period = 2 * M_PI / dw, s1 = 0, s2 = 0;
+        for (int k = 0; k < m; k++) {
+            double x = hk_slow_drift_force(form, N, a, w, ph, d, 1, period * k / m);
+            s1 += x;
+            s2 += x * x;
+        }
+        double tmean = s1 / m, tstd = sqrt(s2 / m - tmean * tmean);
+        CHECK_NEAR(mean, tmean, 1e-10);
+        CHECK_NEAR(std, tstd, 1e-8);
+        if (form == HK_QTF_ARITHMETIC)
+            CHECK_NEAR(mean, mean0, 1e-12);
+    }
+}
+
+static void test_interp(void)
+{
+    const double head[3] = {0, 90, 180}, om[4] = {0.2, 0.4, 0.6, 0.8};
+    double data[3 * 4 * 2];
+    for (int b = 0; b < 3; b++)
+        for (int i = 0; i < 4; i++)
+            for (int k = 0; k < 2; k++)
+                data[(b * 4 + i) * 2 + k] = 100 * b + 10 * i + k + om[i] * om[i];
+    hk_drift_table t = {.name = "hydro/drift", .heading_name = "hydro/heading",
+                        .omega_name = "hydro/omega", .nb = 3, .nw = 4, .nm = 2,
+                        .heading = head, .omega = om, .data = data};
+    hk_error err;
+    CHECK(hk_drift_table_check(&t, &err) == HK_OK);
+    double w[3] = {0.4, 0.5, 0.8}, out[6];
+    CHECK(hk_drift_interp(&t, 180, 3, w, out, &err) == HK_OK);
+    CHECK(out[0] == data[(2 * 4 + 1) * 2] && out[5] == data[(2 * 4 + 3) * 2 + 1]);
+    CHECK_NEAR(out[2], 0.5 * (data[(2 * 4 + 1) * 2] + data[(2 * 4 + 2) * 2]), 1e-14);
+    CHECK(hk_drift_interp(&t, 45, 1, w, out, &err) == HK_OK);
+    CHECK_NEAR(out[0], 0.5 * (data[2] + data[(4 + 1) * 2]), 1e-14);
+    CHECK(hk_drift_interp(&t, -180, 1, w, out, &err) == HK_OK);   /* = 180 */
+    CHECK(out[0] == data[(2 * 4 + 1) * 2]);
+    CHECK(hk_drift_interp(&t, 200, 1, w, out, &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "record 'hydro/drift': heading 200 deg is outside") != NULL);
+    double far = 0.9;
+    CHECK(hk_drift_interp(&t, 0, 1, &far, out, &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "frequency 0.9 rad/s is outside the data range 0.2..0.8") != NULL);
+    data[5] = NAN;
+    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "not finite"));
+    t.nw = 1;
+    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "at least two"));
+    const double bad[4] = {0.2, 0.6, 0.4, 0.8};
+    t.nw = 4, t.omega = bad;
+    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "not ascending"));
+    /* a QTF table: the interpolated matrix is Hermitian, its diagonal real */
+    double q[4 * 4 * 2];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            q[2 * (i * 4 + j)] = 10 + i + j + i * j;
+            q[2 * (i * 4 + j) + 1] = (double)(i - j) * (1 + i + j);
+        }
+    const double h0[1] = {0};
+    hk_qtf_table qt = {.name = "hydro/qtf_diff", .nh = 1, .nq = 4, .nm = 1, .heading = h0,
+                       .omega = om, .data = q};
+    double m[2 * 9], dg[3];
+    double w3[3] = {0.25, 0.5, 0.75};
+    CHECK(hk_qtf_table_check(&qt, &err) == HK_OK);
+    CHECK(hk_qtf_interp(&qt, 0, 3, w3, m, &err) == HK_OK);
+    CHECK(hk_qtf_interp_diagonal(&qt, 0, 3, w3, dg, &err) == HK_OK);
+    for (int i = 0; i < 3; i++) {
+        CHECK(dg[i] == m[2 * (i * 3 + i)] && fabs(m[2 * (i * 3 + i) + 1]) < 1e-14);
+        for (int j = 0; j < 3; j++) {
+            CHECK_NEAR(m[2 * (i * 3 + j)], m[2 * (j * 3 + i)], 1e-14);
+            CHECK_NEAR(m[2 * (i * 3 + j) + 1], -m[2 * (j * 3 + i) + 1], 1e-14);
+        }
+    }
+    CHECK(hk_qtf_interp(&qt, 10, 3, w3, m, &err) == HK_EINVAL && strstr(err.msg, "one heading"));
+}
+
+int main(void)
+{
+    test_rng_golden();
+    test_spectra();
+    test_dispersion();
+    test_table();
+    test_binning();
+    test_phases();
+    test_jitter();
+    test_spreading();
+    test_force();
+    test_stats();
+    test_interp();
+    return check_summary("test_waves");
+}
