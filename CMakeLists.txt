@@ -71,11 +71,11 @@ install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # `cmake --build build --target study` builds the tools and runs
 # share/validation/Makefile with them, writing into build/study/.
 find_program(HK_MAKE NAMES make gmake)
-if(HK_MAKE AND TARGET hdb AND TARGET wamit2db)
+if(HK_MAKE AND TARGET hdb AND TARGET wamit2db AND TARGET irf)
   add_custom_target(study
     COMMAND ${HK_MAKE} --no-print-directory -f ${CMAKE_SOURCE_DIR}/share/validation/Makefile
             OUT=${CMAKE_BINARY_DIR}/study BIN=$<TARGET_FILE_DIR:hdb>
-    DEPENDS hdb wamit2db
+    DEPENDS hdb wamit2db irf
     USES_TERMINAL
     COMMENT "Reference study: 200,000 DWT tanker at an open berth")
 endif()

@@ -21,3 +21,12 @@ foreach(part IN ITEMS wamit tools python irf waves signal fuzz)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${part}.cmake)
   endif()
 endforeach()
+
+# The reference study's Makefile, run as the README's quick start runs it.
+find_program(HK_MAKE_FOR_TESTS NAMES make gmake)
+if(HK_MAKE_FOR_TESTS AND TARGET irf AND TARGET wamit2db AND TARGET hdb)
+  add_test(NAME tools.study
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/study.sh ${HK_MAKE_FOR_TESTS}
+                   ${CMAKE_SOURCE_DIR}/share/validation/Makefile
+                   $<TARGET_FILE_DIR:hdb> ${CMAKE_CURRENT_BINARY_DIR}/work/study)
+endif()
