@@ -37,6 +37,11 @@ if(TARGET hk_wamit)
   endforeach()
 endif()
 
+# The tabulated-spectrum reader of spec-bin.
+if(TARGET hk_waves)
+  hk_fuzz_target(fuzz_spectrum fuzz_spectrum.c LIBS hk_waves hk_hdb m)
+endif()
+
 # `cmake --build build-fuzz --target fuzz` builds all fuzzers; .ci/run reads
 # the list of targets from build-fuzz/fuzz-targets.txt.
 get_property(hk_fuzz_list GLOBAL PROPERTY HK_FUZZ_TARGETS)
