@@ -65,18 +65,25 @@ report "cat | cat" "$t_cat"
 # what a third stage costs by itself, on a machine with few cores
 t_cat3=$(best "cat '$big' | cat | cat > /dev/null")
 report "cat | cat | cat" "$t_cat3" "$t_cat"
-t_load=$(best "cat '$big' | '$copy' --load | cat > /dev/null")
+# the library as the tools use it: hk_cli_init widens the tools' pipes to
+# 1 MB, so the library lines do the same
+t_load=$(best "cat '$big' | '$copy' --load --pipe 1048576 | cat > /dev/null")
 report "cat | hdbcopy --load | cat" "$t_load" "$t_cat"
-t_copy=$(best "cat '$big' | '$copy' --copy | cat > /dev/null")
+t_copy=$(best "cat '$big' | '$copy' --copy --pipe 1048576 | cat > /dev/null")
 report "cat | hdbcopy --copy | cat" "$t_copy" "$t_cat"
-# what-ifs: 1 MB pipes instead of 64 KB (fewer context switches), a bigger
-# stdio buffer
-t=$(best "cat '$big' | '$copy' --load --pipe 1048576 | cat > /dev/null")
-report "  --load, 1 MB pipes" "$t" "$t_cat"
-t=$(best "cat '$big' | '$copy' --copy --pipe 1048576 | cat > /dev/null")
-report "  --copy, 1 MB pipes" "$t" "$t_cat"
-t=$(best "cat '$big' | '$copy' --copy --buffer 1048576 | cat > /dev/null")
+# and a real tool, pass-through of every record
+t_tool=$(best "cat '$big' | '$build/tools/hdb' rm -f no/such/record | cat > /dev/null")
+report "cat | hdb rm -f (a tool) | cat" "$t_tool" "$t_cat"
+# what-ifs: the kernel's default 64 KB pipes, a bigger stdio buffer
+t=$(best "cat '$big' | '$copy' --load | cat > /dev/null")
+report "  --load, 64 KB pipes" "$t" "$t_cat"
+t=$(best "cat '$big' | '$copy' --copy | cat > /dev/null")
+report "  --copy, 64 KB pipes" "$t" "$t_cat"
+t=$(best "cat '$big' | '$copy' --copy --pipe 1048576 --buffer 1048576 | cat > /dev/null")
 report "  --copy, 1 MB stdio buffers" "$t" "$t_cat"
-awk -v c="$t_cat" -v l="$t_load" -v p="$t_copy" 'BEGIN {
-    ok = (c / l >= 0.5 && c / p >= 0.5)
-    print (ok ? "target met" : "TARGET MISSED") ": pass-through keeps >= 0.5 x the throughput of cat" }'
+# The verdict compares like with like: the library (or a tool) as the middle
+# stage of a three-process pipe against cat as that middle stage.
+awk -v c="$t_cat3" -v l="$t_load" -v p="$t_copy" -v t="$t_tool" 'BEGIN {
+    printf "as the middle stage, against cat as the middle stage: --load %.2f x, --copy %.2f x, hdb rm %.2f x\n", c / l, c / p, c / t
+    ok = (c / l >= 0.5 && c / p >= 0.5 && c / t >= 0.5)
+    print (ok ? "target met" : "TARGET MISSED") ": a pass-through stage keeps >= 0.5 x the throughput of a cat stage" }'
