@@ -92,6 +92,54 @@ void hk_cli_close_input(FILE *fp)
         fclose(fp);
 }
 
+/* The mode a new file gets from open(2) with 0666: the umask applied. */
+static mode_t default_file_mode(void)
+{
+    mode_t mask = umask(0);
+    umask(mask);
+    return 0666 & ~mask;
+}
+
+/* Where the data go until commit: an unnamed file in the target's folder
+ * (O_TMPFILE), which vanishes by itself if the tool is killed, or failing
+ * that a named temporary file beside the target. */
+static int open_temporary(hk_output *out, hk_error *err)
+{
+    size_t n = strlen(out->path);
+    out->tmp = malloc(n + 16);
+    char *dir = strdup(out->path);
+    if (!out->tmp || !dir) {
+        free(dir);
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    }
+    char *slash = strrchr(dir, '/');
+    if (slash)
+        slash[slash == dir ? 1 : 0] = 0;
+    int fd = -1;
+#ifdef O_TMPFILE
+    fd = open(slash ? dir : ".", O_TMPFILE | O_WRONLY, default_file_mode());
+    out->unnamed = fd >= 0;
+#endif
+    free(dir);
+    snprintf(out->tmp, n + 16, "%s.tmpXXXXXX", out->path);
+    if (fd < 0) {
+        fd = mkstemp(out->tmp);
+        if (fd >= 0)
+            (void)fchmod(fd, default_file_mode());   /* mkstemp makes it 0600 */
+    }
+    if (fd < 0 || !(out->fp = fdopen(fd, "wb"))) {
+        int e = errno;
+        if (fd >= 0)
+            close(fd);
+        if (fd >= 0 && !out->unnamed)
+            remove(out->tmp);
+        free(out->tmp);
+        out->tmp = NULL;
+        return hk_fail(err, HK_EIO, "%s: cannot create: %s", out->path, strerror(e));
+    }
+    return HK_OK;
+}
+
 int hk_output_open(hk_output *out, const char *path, int binary, hk_error *err)
 {
     memset(out, 0, sizeof *out);
@@ -103,26 +151,35 @@ int hk_output_open(hk_output *out, const char *path, int binary, hk_error *err)
         out->label = "stdout";
         return HK_OK;
     }
-    size_t n = strlen(path);
-    out->path = strdup(path);
-    out->tmp = malloc(n + 16);
-    if (!out->path || !out->tmp) {
-        hk_output_abort(out);
+    if (!(out->path = strdup(path)))
         return hk_fail(err, HK_ENOMEM, "out of memory");
-    }
-    snprintf(out->tmp, n + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(out->tmp);
-    if (fd < 0 || !(out->fp = fdopen(fd, "wb"))) {
-        int e = errno;
-        if (fd >= 0)
-            close(fd);
-        free(out->tmp);
-        out->tmp = NULL;
+    int rc = open_temporary(out, err);
+    if (rc) {
         hk_output_abort(out);
-        return hk_fail(err, HK_EIO, "%s: cannot create: %s", path, strerror(e));
+        return rc;
     }
     out->label = out->path;
     return HK_OK;
+}
+
+/* Gives the unnamed file a temporary name beside the target (it can then be
+ * renamed over an existing file, which linkat cannot do). */
+static int name_unnamed(hk_output *out)
+{
+    char proc[64];
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fileno(out->fp));
+    size_t n = strlen(out->path);
+    for (unsigned attempt = 0; attempt < 100; attempt++) {
+        snprintf(out->tmp, n + 16, "%s.tmp%06u", out->path,
+                 (unsigned)((getpid() * 7919u + attempt * 104729u) % 1000000u));
+        if (linkat(AT_FDCWD, proc, AT_FDCWD, out->tmp, AT_SYMLINK_FOLLOW) == 0) {
+            out->unnamed = 0;
+            return 0;
+        }
+        if (errno != EEXIST)
+            return -1;
+    }
+    return -1;
 }
 
 int hk_output_commit(hk_output *out, hk_error *err)
@@ -134,12 +191,15 @@ int hk_output_commit(hk_output *out, hk_error *err)
         return HK_OK;
     }
     int bad = fflush(out->fp) != 0;
+    if (!bad && out->unnamed)
+        bad = name_unnamed(out) != 0;
     bad |= fclose(out->fp) != 0;
     out->fp = NULL;
     if (bad || rename(out->tmp, out->path) != 0) {
         int e = errno;
+        int rc = hk_fail(err, HK_EIO, "%s: %s", out->path, strerror(e));
         hk_output_abort(out);
-        return hk_fail(err, HK_EIO, "%s: %s", out->path ? out->path : "output", strerror(e));
+        return rc;
     }
     free(out->tmp);
     free(out->path);
@@ -150,9 +210,9 @@ int hk_output_commit(hk_output *out, hk_error *err)
 void hk_output_abort(hk_output *out)
 {
     if (out->fp && out->fp != stdout)
-        fclose(out->fp);
+        fclose(out->fp);   /* an unnamed file vanishes here */
     out->fp = NULL;
-    if (out->tmp)
+    if (out->tmp && !out->unnamed)
         remove(out->tmp);
     free(out->tmp);
     free(out->path);

@@ -67,11 +67,14 @@ int hk_cli_open_input(const char *path, FILE **fp, const char **label, hk_error 
 void hk_cli_close_input(FILE *fp);
 
 /* An output that appears only when complete.  For a named path the data go
- * to a temporary file in the same folder, renamed over path by commit. */
+ * to a temporary file in the same folder (unnamed where the system allows,
+ * so that not even a killed tool leaves it behind), renamed over path by
+ * commit.  The file gets the mode open(2) would give: 0666 less the umask. */
 typedef struct hk_output {
     FILE *fp;
     char *path;   /* owned; NULL for stdout */
-    char *tmp;    /* owned; the temporary file */
+    char *tmp;    /* owned; the temporary file's name (once it has one) */
+    int unnamed;  /* 1 while the data sit in an unnamed (O_TMPFILE) file */
     const char *label;
 } hk_output;
 

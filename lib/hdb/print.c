@@ -140,16 +140,28 @@ int hdb_print_ls(FILE *fp, const hdb_record *rec, int long_format, hk_error *err
 
 /* ---- plain values ---------------------------------------------------------- */
 
+/* One double; a NaN prints as "nan" whatever its sign bit (glibc would
+ * print "-nan", which gnuplot and strtod read, but the man page promises "nan"). */
+static void put_double(sink *s, double v, int digits)
+{
+    if (isnan(v))
+        put(s, "nan");
+    else
+        put(s, "%.*g", digits, v);
+}
+
 /* Prints element k of a numeric record (for c128 the pair "re im"). */
 static void put_element(sink *s, const hdb_record *rec, uint64_t k, int digits)
 {
     switch (rec->type) {
     case HDB_F64:
-        put(s, "%.*g", digits, ((const double *)rec->data)[k]);
+        put_double(s, ((const double *)rec->data)[k], digits);
         break;
     case HDB_C128: {
         const double *z = (const double *)rec->data + 2 * k;
-        put(s, "%.*g %.*g", digits, z[0], digits, z[1]);
+        put_double(s, z[0], digits);
+        put(s, " ");
+        put_double(s, z[1], digits);
         break;
     }
     case HDB_I64:

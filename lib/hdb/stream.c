@@ -7,6 +7,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <xxhash.h>
 
 static const unsigned char MAGIC[8] = {0x89, 'H', 'D', 'B', 0x0D, 0x0A, 0x1A, 0x0A};
@@ -203,6 +204,13 @@ int hdb_reader_open(hdb_reader **out, FILE *fp, const char *label, hk_error *err
         hdb_reader_free(rd);
         return hk_fail(err, HK_ENOMEM, "out of memory");
     }
+    /* a terminal cannot carry binary data, and waiting on it looks like a hang */
+    if (isatty(fileno(fp))) {
+        int rc = hk_fail(err, HK_EINVAL, "%s is a terminal: an HDB stream comes from a file "
+                         "or a pipe", rd->label);
+        hdb_reader_free(rd);
+        return rc;
+    }
     unsigned char h[STREAM_HEADER_SIZE];
     size_t got = fread(h, 1, sizeof h, fp);
     rd->offset = got;
@@ -277,6 +285,19 @@ static int read_end_record(hdb_reader *rd, const unsigned char *tag, hk_error *e
         return hk_fail(err, HK_EFORMAT, "%s: end record counts %llu records, stream had %llu",
                        rd->label, (unsigned long long)get64(e + 4),
                        (unsigned long long)rd->index);
+    }
+    /* nothing may follow: a second stream glued on would otherwise vanish */
+    int c = fgetc(rd->fp);
+    if (c != EOF) {
+        rd->state = BROKEN;
+        return hk_fail(err, HK_EFORMAT, "%s: bytes after the end record at byte %llu (two "
+                       "streams concatenated? use hdb merge)", rd->label,
+                       (unsigned long long)rd->offset);
+    }
+    if (ferror(rd->fp)) {
+        rd->state = BROKEN;
+        return hk_fail(err, HK_EIO, "%s: read error after the end record: %s", rd->label,
+                       strerror(errno));
     }
     rd->state = AT_END;
     return 0;
@@ -806,8 +827,6 @@ int hdb_read_set(FILE *fp, const char *label, hdb_set **out, hk_error *err)
         if ((rc = hdb_set_put(set, rec, err)) != HK_OK)
             break;
     }
-    if (rc == 0 && fgetc(fp) != EOF)
-        rc = hk_fail(err, HK_EFORMAT, "%s: bytes after the end record", rd->label);
     hdb_reader_free(rd);
     if (rc) {
         hdb_set_free(set);

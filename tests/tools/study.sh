@@ -5,6 +5,7 @@ set -eu
 make=$1 makefile=$2 bin=$3 out=$4
 fail() { echo "study.sh: $*" >&2; exit 1; }
 rm -rf "$out"
+umask 022
 "$make" --no-print-directory -f "$makefile" OUT="$out" BIN="$bin" > "$out.log" 2>&1 ||
     { cat "$out.log"; fail "make failed"; }
 for f in tanker.hdb tanker-irf.hdb; do
@@ -13,6 +14,9 @@ done
 grep -q '^depth *22.68 m' "$out/summary.txt" || fail "summary: no depth 22.68 m"
 grep -q '^headings *3: 90 135 180 deg' "$out/summary.txt" || fail "summary: headings"
 grep -q 'estimated by the Ogilvie relation' "$out/summary.txt" || fail "summary: no Ogilvie A(inf)"
+# written through a temporary file, yet with the mode the umask gives
+[ "$(stat -c %a "$out/tanker.hdb")" = 644 ] || fail "tanker.hdb has mode $(stat -c %a "$out/tanker.hdb")"
+ls "$out" | grep -q '\.tmp' && fail "a temporary file was left behind"
 # the HAMS limits were dropped, and irf's estimate took their place
 "$bin/hdb" ls "$out/tanker.hdb" | grep -q added_mass_inf && fail "HAMS A(inf) not dropped"
 "$bin/hdb" ls -l "$out/tanker-irf.hdb" | grep -q 'method: ogilvie' || fail "no Ogilvie A(inf)"

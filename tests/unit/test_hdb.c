@@ -193,6 +193,16 @@ static void test_header_damage(void)
     memcpy(more, buf, len);
     more[len] = 'x';
     CHECK(from_memory(more, len + 1, &back, &err) == HK_EFORMAT);
+    /* the streaming reader refuses them too, at its end record */
+    FILE *fp = fmemopen(more, len + 1, "rb");
+    hdb_reader *rd;
+    const hdb_record *info;
+    int rc = hdb_reader_open(&rd, fp, "mem", &err);
+    while (rc == 0 && (rc = hdb_reader_next(rd, &info, &err)) == 1)
+        rc = hdb_reader_skip(rd, &err);
+    CHECK(rc == HK_EFORMAT && strstr(err.msg, "after the end record") != NULL);
+    hdb_reader_free(rd);
+    fclose(fp);
     free(more);
     free(dam);
     free(buf);
