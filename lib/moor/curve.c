@@ -1,0 +1,133 @@
+/* Load curves: linear or a monotone cubic Hermite table (Fritsch-Carlson). */
+#include <math.h>
+#include <stdlib.h>
+
+#include "moor.h"
+
+static double sign_of(double v)
+{
+    return v > 0 ? 1 : v < 0 ? -1 : 0;
+}
+
+/* Fritsch-Carlson slopes: three-point estimates, limited so that the
+ * interpolant is monotone on every interval. */
+static void pchip_slopes(size_t n, const double *x, const double *y, double *s)
+{
+    if (n == 2) {
+        s[0] = s[1] = (y[1] - y[0]) / (x[1] - x[0]);
+        return;
+    }
+    for (size_t i = 1; i + 1 < n; i++) {
+        double h0 = x[i] - x[i - 1], h1 = x[i + 1] - x[i];
+        double d0 = (y[i] - y[i - 1]) / h0, d1 = (y[i + 1] - y[i]) / h1;
+        if (sign_of(d0) * sign_of(d1) <= 0) {
+            s[i] = 0;
+        } else {
+            double w1 = 2 * h1 + h0, w2 = h1 + 2 * h0;
+            s[i] = (w1 + w2) / (w1 / d0 + w2 / d1);
+        }
+    }
+    /* end points: the non-centred three-point formula, limited */
+    for (int end = 0; end < 2; end++) {
+        size_t a = end ? n - 1 : 0, b = end ? n - 2 : 1, c = end ? n - 3 : 2;
+        double h0 = fabs(x[b] - x[a]), h1 = fabs(x[c] - x[b]);
+        double d0 = (y[b] - y[a]) / (x[b] - x[a]), d1 = (y[c] - y[b]) / (x[c] - x[b]);
+        double v = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+        if (sign_of(v) != sign_of(d0))
+            v = 0;
+        else if (sign_of(d0) != sign_of(d1) && fabs(v) > fabs(3 * d0))
+            v = 3 * d0;
+        s[a] = v;
+    }
+}
+
+int moor_curve_prepare(moor_curve *c, hk_error *err)
+{
+    if (c->n == 0)
+        return c->k > 0 && isfinite(c->k)
+                   ? HK_OK
+                   : hk_fail(err, HK_EINVAL, "stiffness must be positive and finite");
+    if (c->n < 2)
+        return hk_fail(err, HK_EINVAL, "a table needs at least two points");
+    if (c->d[0] != 0 || c->f[0] != 0)
+        return hk_fail(err, HK_EINVAL, "a table must start at (0, 0)");
+    for (size_t i = 1; i < c->n; i++) {
+        if (!(c->d[i] > c->d[i - 1]) || !isfinite(c->d[i]))
+            return hk_fail(err, HK_EINVAL, "table deflections must increase (point %zu)",
+                           i + 1);
+        if (!(c->f[i] >= c->f[i - 1]) || !isfinite(c->f[i]))
+            return hk_fail(err, HK_EINVAL, "table forces must not decrease (point %zu)", i + 1);
+    }
+    if (!(c->f[c->n - 1] > 0))
+        return hk_fail(err, HK_EINVAL, "a table must reach a positive force");
+    free(c->slope);
+    c->slope = malloc(c->n * sizeof *c->slope);
+    if (!c->slope)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    pchip_slopes(c->n, c->d, c->f, c->slope);
+    return HK_OK;
+}
+
+double moor_curve_eval(const moor_curve *c, double d, double *df)
+{
+    if (!(d > 0)) {
+        if (df)
+            *df = 0;
+        return 0;
+    }
+    if (c->n == 0) {
+        if (df)
+            *df = c->k;
+        return c->k * d;
+    }
+    size_t n = c->n;
+    if (d >= c->d[n - 1]) {
+        double k = (c->f[n - 1] - c->f[n - 2]) / (c->d[n - 1] - c->d[n - 2]);
+        if (df)
+            *df = k;
+        return c->f[n - 1] + k * (d - c->d[n - 1]);
+    }
+    size_t lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (c->d[mid] <= d)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double h = c->d[hi] - c->d[lo], s = (d - c->d[lo]) / h;
+    double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+    double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    if (df) {
+        double g00 = 6 * s * s - 6 * s, g10 = 3 * s * s - 4 * s + 1;
+        double g01 = -g00, g11 = 3 * s * s - 2 * s;
+        *df = (g00 * c->f[lo] + g01 * c->f[hi]) / h + g10 * c->slope[lo] + g11 * c->slope[hi];
+    }
+    return h00 * c->f[lo] + h10 * h * c->slope[lo] + h01 * c->f[hi] + h11 * h * c->slope[hi];
+}
+
+double moor_curve_inverse(const moor_curve *c, double f)
+{
+    if (c->n == 0)
+        return f / c->k;
+    double lo = 0, hi = c->d[c->n - 1];
+    while (moor_curve_eval(c, hi, NULL) < f)
+        hi *= 2;
+    while (hi - lo > 1e-12) {
+        double mid = 0.5 * (lo + hi);
+        if (moor_curve_eval(c, mid, NULL) < f)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+void moor_curve_free(moor_curve *c)
+{
+    free(c->d);
+    free(c->f);
+    free(c->slope);
+    c->d = c->f = c->slope = NULL;
+    c->n = 0;
+}

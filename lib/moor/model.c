@@ -1,0 +1,273 @@
+/* The model of moor.h from the records of a stream. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "moor.h"
+#include "moor_internal.h"
+#include "waves.h"
+
+void moor_model_init(moor_model *m)
+{
+    memset(m, 0, sizeof *m);
+    m->drift_form = HK_QTF_ARITHMETIC;
+}
+
+void moor_model_free(moor_model *m)
+{
+    free(m->kernel);
+    free(m->omega);
+    free(m->amplitude);
+    free(m->phase);
+    free(m->excitation);
+    free(m->drift);
+    moor_model_init(m);
+}
+
+void moor_options_init(moor_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->dt = 0.1;
+    o->second_order = 1;
+    o->equilibrium = 1;
+}
+
+/* A f64 record of exactly the given dims. */
+static int get_f64(const hdb_set *in, const char *label, const char *name, int ndims,
+                   const uint64_t *dims, const double **out, hk_error *err)
+{
+    const hdb_record *r;
+    int rc = hdb_set_get(in, name, HDB_F64, ndims, &r, err);
+    if (rc)
+        return hk_fail_prefix(err, rc, "%s", label);
+    for (int i = 0; i < ndims; i++)
+        if (dims[i] && r->dims[i] != dims[i])
+            return hk_fail(err, HK_EINVAL, "%s: record '%s': dimension %d is %llu, expected %llu",
+                           label, name, i + 1, (unsigned long long)r->dims[i],
+                           (unsigned long long)dims[i]);
+    *out = r->data;
+    return HK_OK;
+}
+
+static int load_matrices(moor_model *m, const hdb_set *in, const char *label, hk_error *err)
+{
+    static const uint64_t d66[2] = {6, 6}, d13[2] = {1, 3};
+    const double *M, *C, *A = NULL, *ref;
+    int rc = get_f64(in, label, "body/mass_matrix", 2, d66, &M, err);
+    if (!rc)
+        rc = get_f64(in, label, "hydro/stiffness", 2, d66, &C, err);
+    if (!rc && (hdb_set_find(in, "hydro/added_mass_inf") || hdb_set_find(in, "irf/L")))
+        rc = get_f64(in, label, "hydro/added_mass_inf", 2, d66, &A, err);
+    if (rc)
+        return rc;
+    for (int i = 0; i < 36; i++) {
+        m->mass[i] = M[i] + (A ? A[i] : 0);
+        m->stiffness[i] = C[i];
+    }
+    if (hdb_set_find(in, "body/reference")) {
+        rc = get_f64(in, label, "body/reference", 2, d13, &ref, err);
+        if (rc)
+            return rc;
+        memcpy(m->reference, ref, 3 * sizeof *ref);
+    }
+    return HK_OK;
+}
+
+/* irf/L resampled at k dt (linear), k dt <= the last irf time. */
+static int load_kernel(moor_model *m, const hdb_set *in, const char *label, double dt,
+                       hk_error *err)
+{
+    if (!hdb_set_find(in, "irf/L"))
+        return HK_OK;
+    const double *t, *L;
+    uint64_t d1[1] = {0};
+    int rc = get_f64(in, label, "irf/time", 1, d1, &t, err);
+    if (rc)
+        return rc;
+    size_t nt = hdb_set_find(in, "irf/time")->dims[0];
+    uint64_t d3[3] = {nt, 6, 6};
+    rc = get_f64(in, label, "irf/L", 3, d3, &L, err);
+    if (rc)
+        return rc;
+    if (nt < 2 || t[0] != 0)
+        return hk_fail(err, HK_EINVAL, "%s: record 'irf/time': must start at 0 with 2 or more samples",
+                       label);
+    size_t nk = (size_t)floor(t[nt - 1] / dt + 1e-9) + 1;
+    m->kernel = calloc(36 * nk, sizeof *m->kernel);
+    if (!m->kernel)
+        return hk_fail(err, HK_ENOMEM, "out of memory for the kernel");
+    m->nk = nk;
+    size_t j = 0;
+    for (size_t k = 0; k < nk; k++) {
+        double tk = (double)k * dt;
+        while (j + 2 < nt && t[j + 1] <= tk)
+            j++;
+        double s = (tk - t[j]) / (t[j + 1] - t[j]);
+        if (s > 1)
+            s = 1;
+        for (int e = 0; e < 36; e++)
+            m->kernel[36 * k + e] = (1 - s) * L[36 * j + e] + s * L[36 * (j + 1) + e];
+    }
+    return HK_OK;
+}
+
+/* Index i and weight s of x in the ascending axis (linear); -1 outside. */
+static int bracket(const double *axis, size_t n, double x, size_t *i, double *s)
+{
+    if (n == 1) {
+        *i = 0;
+        *s = 0;
+        return fabs(x - axis[0]) <= 1e-9 * fmax(1, fabs(x)) ? 0 : -1;
+    }
+    if (x < axis[0] - 1e-12 * fabs(axis[0]) || x > axis[n - 1] + 1e-12 * fabs(axis[n - 1]))
+        return -1;
+    size_t k = 0;
+    while (k + 2 < n && axis[k + 1] < x)
+        k++;
+    *i = k;
+    *s = fmin(1, fmax(0, (x - axis[k]) / (axis[k + 1] - axis[k])));
+    return 0;
+}
+
+int moor_excitation_at(const hdb_set *in, const char *label, double w, double heading,
+                       double out[12], hk_error *err)
+{
+    const hdb_record *rw, *rb, *rx;
+    int rc = hdb_set_get(in, "hydro/omega", HDB_F64, 1, &rw, err);
+    if (!rc)
+        rc = hdb_set_get(in, "hydro/heading", HDB_F64, 1, &rb, err);
+    if (!rc)
+        rc = hdb_set_get(in, "hydro/excitation", HDB_C128, 3, &rx, err);
+    if (rc)
+        return hk_fail_prefix(err, rc, "%s", label);
+    size_t nw = rw->dims[0], nb = rb->dims[0];
+    if (rx->dims[0] != nb || rx->dims[1] != nw || rx->dims[2] != 6)
+        return hk_fail(err, HK_EINVAL, "%s: record 'hydro/excitation': shape is not [%zu][%zu][6]",
+                       label, nb, nw);
+    size_t iw, ib;
+    double sw, sb;
+    const double *W = rw->data, *B = rb->data, *X = rx->data;
+    if (bracket(W, nw, w, &iw, &sw))
+        return hk_fail(err, HK_EINVAL, "%s: wave frequency %g rad/s is outside hydro/omega "
+                       "(%g .. %g)", label, w, W[0], W[nw - 1]);
+    int found = 0;
+    for (int shift = 0; shift < 3 && !found; shift++) {
+        double h = heading + (shift == 1 ? 360 : shift == 2 ? -360 : 0);
+        found = bracket(B, nb, h, &ib, &sb) == 0;
+    }
+    if (!found)
+        return hk_fail(err, HK_EINVAL, "%s: wave heading %g deg is outside hydro/heading", label,
+                       heading);
+    size_t iw1 = nw > 1 ? iw + 1 : iw, ib1 = nb > 1 ? ib + 1 : ib;
+    for (int e = 0; e < 12; e++) {
+        size_t c = (size_t)e;
+        double x00 = X[2 * 6 * (ib * nw + iw) + c], x01 = X[2 * 6 * (ib * nw + iw1) + c];
+        double x10 = X[2 * 6 * (ib1 * nw + iw) + c], x11 = X[2 * 6 * (ib1 * nw + iw1) + c];
+        out[e] = (1 - sb) * ((1 - sw) * x00 + sw * x01) + sb * ((1 - sw) * x10 + sw * x11);
+    }
+    return HK_OK;
+}
+
+static int copy_array(double **dst, const double *src, size_t n, hk_error *err)
+{
+    *dst = malloc((n ? n : 1) * sizeof **dst);
+    if (!*dst)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    memcpy(*dst, src, n * sizeof *src);
+    return HK_OK;
+}
+
+static int load_drift(moor_model *m, const hdb_set *in, const char *label, hk_error *err)
+{
+    const hdb_record *r = hdb_set_find(in, "qtf/diagonal");
+    if (!r)
+        return HK_OK;
+    const double *D, *W;
+    uint64_t d2[2] = {m->nwaves, 6}, d1[1] = {m->nwaves};
+    int rc = get_f64(in, label, "qtf/diagonal", 2, d2, &D, err);
+    if (!rc)
+        rc = get_f64(in, label, "qtf/omega", 1, d1, &W, err);
+    if (rc)
+        return rc;
+    for (size_t i = 0; i < m->nwaves; i++)
+        if (fabs(W[i] - m->omega[i]) > 1e-12 * m->omega[i])
+            return hk_fail(err, HK_EINVAL, "%s: record 'qtf/omega': entry %zu (%g) is not "
+                           "waves/omega (%g); rerun qtf-newman on these waves", label, i + 1,
+                           W[i], m->omega[i]);
+    const char *form = hdb_record_attr(r, "form");
+    if (form && strcmp(form, "standing") == 0)
+        m->drift_form = HK_QTF_STANDING;
+    else if (form && strcmp(form, "arithmetic") != 0)
+        return hk_fail(err, HK_EINVAL, "%s: record 'qtf/diagonal': form '%s' is not supported "
+                       "(arithmetic or standing)", label, form);
+    return copy_array(&m->drift, D, 6 * m->nwaves, err);
+}
+
+static void redraw_phases(moor_model *m, uint64_t seed)
+{
+    hk_rng rng;
+    hk_rng_seed(&rng, seed);
+    for (size_t i = 0; i < m->nwaves; i++)
+        m->phase[i] = 2.0 * M_PI * hk_rng_uniform(&rng);
+}
+
+static int load_waves(moor_model *m, const hdb_set *in, const char *label,
+                      const moor_options *opt, hk_error *err)
+{
+    if (opt->calm || !hdb_set_find(in, "waves/omega"))
+        return HK_OK;
+    const double *w, *a, *p, *h;
+    uint64_t d1[1] = {0};
+    int rc = get_f64(in, label, "waves/omega", 1, d1, &w, err);
+    if (rc)
+        return rc;
+    d1[0] = hdb_set_find(in, "waves/omega")->dims[0];
+    size_t n = d1[0];
+    rc = get_f64(in, label, "waves/amplitude", 1, d1, &a, err);
+    if (!rc)
+        rc = get_f64(in, label, "waves/phase", 1, d1, &p, err);
+    if (!rc)
+        rc = get_f64(in, label, "waves/heading", 1, d1, &h, err);
+    m->nwaves = n;
+    if (!rc)
+        rc = copy_array(&m->omega, w, n, err);
+    if (!rc)
+        rc = copy_array(&m->amplitude, a, n, err);
+    if (!rc)
+        rc = copy_array(&m->phase, p, n, err);
+    if (!rc && opt->has_seed)
+        redraw_phases(m, opt->seed);
+    if (!rc) {
+        m->excitation = malloc(12 * (n ? n : 1) * sizeof *m->excitation);
+        if (!m->excitation)
+            rc = hk_fail(err, HK_ENOMEM, "out of memory");
+    }
+    for (size_t i = 0; !rc && i < n; i++)
+        rc = moor_excitation_at(in, label, w[i], h[i], m->excitation + 12 * i, err);
+    if (!rc && opt->second_order)
+        rc = load_drift(m, in, label, err);
+    return rc;
+}
+
+int moor_model_load(moor_model *m, const hdb_set *in, const char *label,
+                    const moor_berth *berth, const moor_options *opt, hk_error *err)
+{
+    moor_model_init(m);
+    int rc = load_matrices(m, in, label, err);
+    if (!rc)
+        rc = load_kernel(m, in, label, opt->dt, err);
+    if (!rc)
+        rc = load_waves(m, in, label, opt, err);
+    if (rc) {
+        moor_model_free(m);
+        return rc;
+    }
+    if (berth) {
+        for (int i = 0; i < 36; i++) {
+            m->stiffness[i] += berth->springs[i];
+            m->damping[i] += berth->damping[i];
+        }
+        m->berth = berth;
+    }
+    return HK_OK;
+}

@@ -1,0 +1,228 @@
+/*
+ * moor.h -- the time-domain motions of a moored ship (moorstep(1),
+ * share/doc/moor.md).
+ *
+ * The equation of motion, six modes about the body's reference point:
+ *
+ *   (M + A_inf) x''(t) + int_0^T L(tau) x''(t - tau) dtau + B_e x' + C x
+ *       = r(t) [X1(t) + X2(t)] + F_lines(x) + F_fenders(x)
+ *
+ * M body/mass_matrix, A_inf hydro/added_mass_inf, L irf/L (the acceleration
+ * kernel, L(0) = 0), C hydro/stiffness plus the berth file's linear springs,
+ * B_e the berth file's linear damping, X1 the first-order wave load from
+ * hydro/excitation at the components waves/..., X2 the slow-drift load from
+ * qtf/diagonal (Newman), r(t) the cosine ramp.  Classic RK4 at a fixed step;
+ * the convolution is a trapezoid sum over the stored accelerations (moor.md
+ * says exactly how the RK stages see it).
+ *
+ * Errors: functions return HK_OK or a negative hk_status and fill an
+ * hk_error.  Nothing here prints, exits or keeps global state.
+ * Ownership: every pointer member marked "owned" belongs to the struct and
+ * is released by the matching _free(); input sets are borrowed.
+ */
+#ifndef HYDROKIT_MOOR_H
+#define HYDROKIT_MOOR_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "hdb.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define MOOR_NDOF 6
+#define MOOR_NAME_MAX 64
+
+/* ---- load curves --------------------------------------------------------- */
+
+/* A compression-only (fenders) or tension-only (lines) load curve against
+ * deflection d >= 0: linear f = k d when n == 0, else a table through
+ * (0, 0) interpolated by monotone cubic Hermite (PCHIP, Fritsch-Carlson
+ * slopes), linear with the last segment's slope beyond the table.  d <= 0
+ * gives no load. */
+typedef struct moor_curve {
+    double k;          /* N/m, when n == 0 */
+    size_t n;          /* table points (0: linear) */
+    double *d;         /* owned [n], m, d[0] = 0, strictly increasing */
+    double *f;         /* owned [n], N, f[0] = 0, non-decreasing */
+    double *slope;     /* owned [n], N/m, PCHIP slopes (moor_curve_prepare) */
+} moor_curve;
+
+/* Checks the table and computes the slopes. */
+int moor_curve_prepare(moor_curve *c, hk_error *err);
+/* Force at deflection d; *df (if not NULL) gets the tangent stiffness. */
+double moor_curve_eval(const moor_curve *c, double d, double *df);
+/* Deflection at which the curve reaches force f > 0 (bisection to 1e-12 m). */
+double moor_curve_inverse(const moor_curve *c, double f);
+void moor_curve_free(moor_curve *c);
+
+/* ---- the berth ----------------------------------------------------------- */
+
+typedef struct moor_line {
+    char name[MOOR_NAME_MAX];
+    double ship[3];       /* ship end: earth coordinates at zero motion, m */
+    double shore[3];      /* shore end: earth coordinates, m */
+    double pretension;    /* N; > 0 fixes length0 (at zero motion, or at the
+                             equilibrium with moor_berth_retension) */
+    double length0;       /* unstretched length, m (from pretension or given) */
+    moor_curve curve;     /* tension against elongation */
+} moor_line;
+
+typedef struct moor_fender {
+    char name[MOOR_NAME_MAX];
+    double contact[3];    /* contact point on the hull: earth coordinates at zero motion */
+    double face[3];       /* a point of the berth-face plane, earth */
+    double normal[3];     /* unit normal of the face, towards the ship (the push) */
+    moor_curve curve;     /* force against compression */
+} moor_fender;
+
+typedef struct moor_berth {
+    char *path;                        /* owned, for messages */
+    double dt, duration, ramp;         /* s */
+    int equilibrium;                   /* 1: Newton equilibrium before the run */
+    double springs[36];                /* extra linear stiffness [6][6] */
+    double damping[36];                /* extra linear damping [6][6] */
+    size_t nlines, nfenders;
+    moor_line *lines;                  /* owned [nlines] */
+    moor_fender *fenders;              /* owned [nfenders] */
+} moor_berth;
+
+/* Defaults: dt 0.1 s, duration 0 (must be set), ramp 0, equilibrium on,
+ * no springs, damping, lines or fenders. */
+void moor_berth_init(moor_berth *b);
+void moor_berth_free(moor_berth *b);
+/* Reads a YAML berth file (moor.md lists the keys).  Unknown keys, missing
+ * keys, wrong types and impossible geometry are HK_EINVAL with
+ * "FILE:LINE:COLUMN: what".  Curve slopes are prepared; the unstretched
+ * length of a line with a pretension is set for that tension at zero
+ * motion (moor_berth_retension moves it to the equilibrium). */
+int moor_berth_read(moor_berth *b, const char *path, hk_error *err);
+/* The same from text in memory (label names it in messages). */
+int moor_berth_parse(moor_berth *b, const char *text, size_t len, const char *label,
+                     hk_error *err);
+
+/* ---- kinematics and loads ------------------------------------------------ */
+
+/* R = Rz(yaw) Ry(pitch) Rx(roll), row-major; a body point p moves to
+ * ref + t + R (p - ref). */
+void moor_rotation(const double angle[3], double R[9]);
+
+/* Line and fender loads at motion x[6] about ref[3]: force and moment about
+ * the displaced reference point (earth axes), added into f[6]; tensions
+ * [nlines] and fender forces [nfenders] when not NULL. */
+void moor_berth_loads(const moor_berth *b, const double ref[3], const double x[6],
+                      double f[6], double *tension, double *fender_force);
+
+/* Resets the unstretched length of every line with a pretension so that
+ * its tension at motion x is the pretension; returns the largest change of
+ * a length (m).  Iterated with moor_equilibrium, it puts the pretension at
+ * the static equilibrium (moorstep does so). */
+double moor_berth_retension(moor_berth *b, const double ref[3], const double x[6]);
+
+/* ---- the model ----------------------------------------------------------- */
+
+typedef struct moor_model {
+    double mass[36];          /* M + A_inf [6][6] */
+    double stiffness[36];     /* C (hydrostatics + springs) [6][6] */
+    double damping[36];       /* B_e [6][6] */
+    double reference[3];      /* body/reference, m */
+    size_t nk;                /* kernel samples at k dt, k = 0 .. nk-1 */
+    double *kernel;           /* owned [nk][6][6], irf/L resampled at the run's dt */
+    size_t nwaves;
+    double *omega, *amplitude, *phase;   /* owned [nwaves] */
+    double *excitation;       /* owned [nwaves][6] c128 interleaved, or NULL */
+    double *drift;            /* owned [nwaves][6] qtf/diagonal, or NULL */
+    int drift_form;           /* hk_qtf_form of the drift */
+    const moor_berth *berth;  /* borrowed, or NULL: no lines, no fenders */
+} moor_model;
+
+void moor_model_init(moor_model *m);
+void moor_model_free(moor_model *m);
+
+typedef struct moor_options {
+    double dt, duration, ramp;   /* s */
+    int second_order;            /* 1: X2 from qtf/diagonal when present */
+    int equilibrium;             /* 1: start from the static equilibrium */
+    int calm;                    /* 1: no waves (free decay) */
+    int has_seed;                /* 1: redraw the phases from seed */
+    uint64_t seed;
+} moor_options;
+
+void moor_options_init(moor_options *o);
+
+/* Builds the model from a stream's records (borrowed): body/mass_matrix,
+ * hydro/added_mass_inf, hydro/stiffness, body/reference, irf/time and
+ * irf/L (optional: no radiation memory without them), waves/... with
+ * hydro/excitation (optional: calm water), qtf/diagonal (when
+ * second_order).  berth (borrowed) adds springs, damping, lines, fenders. */
+int moor_model_load(moor_model *m, const hdb_set *in, const char *label,
+                    const moor_berth *berth, const moor_options *opt, hk_error *err);
+
+/* The first-order complex excitation per unit amplitude at (w, heading) from
+ * hydro/excitation [nb][nw][6] on hydro/heading, hydro/omega: linear in
+ * frequency and heading (re and im); out c128 [6]. */
+int moor_excitation_at(const hdb_set *in, const char *label, double w, double heading,
+                       double out[12], hk_error *err);
+
+/* ---- the run --------------------------------------------------------------- */
+
+typedef struct moor_result {
+    size_t nt, nlines, nfenders;
+    double *time;             /* owned [nt] */
+    double *motion;           /* owned [nt][6] */
+    double *elevation;        /* owned [nt] */
+    double *tension;          /* owned [nt][nlines] */
+    double *fender_force;     /* owned [nt][nfenders] */
+    double equilibrium[6];    /* static position */
+    double residual;          /* |F| at it, N (max over modes, moments / 1 m) */
+    int newton_iterations;
+} moor_result;
+
+void moor_result_free(moor_result *r);
+
+/* The static equilibrium in calm water: Newton (central-difference
+ * Jacobian, backtracking) on F_lines(x) + F_fenders(x) - C x = 0 from x = 0,
+ * to a residual of 1e-6 N (moments divided by the largest arm of a line or
+ * fender).  pretension_here = 1: lines with a pretension pull with exactly
+ * it (the pretension holds at the equilibrium; then call
+ * moor_berth_retension with the result to fix the unstretched lengths);
+ * 0: the lines as they are.  x, the residual and the iterations out. */
+int moor_equilibrium(const moor_model *m, int pretension_here, double x[6], double *residual,
+                     int *iterations, hk_error *err);
+
+/* Integrates from t = 0 (x = start, x' = 0, no history) to duration. */
+int moor_run(const moor_model *m, const moor_options *opt, const double start[6],
+             moor_result *res, hk_error *err);
+
+/* Puts ts/time, ts/motion, ts/wave_elevation, ts/line_tension,
+ * ts/fender_force and moor/equilibrium into out (records owned by out). */
+int moor_result_records(const moor_result *r, const moor_model *m, const moor_options *opt,
+                        hdb_set *out, hk_error *err);
+
+/* ---- statistics and free decay --------------------------------------------- */
+
+#define MOOR_NSTATS 6   /* max, min, mean, std, significant (2 std), mpm */
+
+/* Per channel of data [nt][nch], over the samples at t >= ramp: max, min,
+ * mean, standard deviation (divisor n), significant amplitude 2 std, and the
+ * most probable maximum mean + std sqrt(2 ln N), N the number of up-crossings
+ * of the mean (Rayleigh-distributed maxima).  out [nch][MOOR_NSTATS]. */
+int moor_stats(const double *data, size_t nt, size_t nch, double dt, double ramp,
+               double *out, hk_error *err);
+
+/* Free decay of mode dof about centre: the positive peaks (parabolic
+ * interpolation through three samples); period = mean time between
+ * successive peaks, logdec = ln(first peak / last peak) / (peaks - 1). */
+int moor_decay_analysis(const moor_result *r, int dof, double centre, double *period,
+                        double *logdec, size_t *npeaks, hk_error *err);
+
+/* 1 when a record of this name is replaced by moorstep's output. */
+int moor_replaces(const char *name);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HYDROKIT_MOOR_H */

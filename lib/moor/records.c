@@ -1,0 +1,180 @@
+/* The records moorstep writes (share/doc/moor.md, "Records"). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "moor.h"
+
+static int put_array(hdb_set *out, const char *name, int ndims, const uint64_t *dims,
+                     const double *data, const char *units, const char *desc, hk_error *err)
+{
+    hdb_record *r;
+    int rc = hdb_record_new(&r, name, HDB_F64, ndims, dims, err);
+    if (rc)
+        return rc;
+    memcpy(r->data, data, r->nbytes);
+    rc = hdb_record_describe(r, units, desc, err);
+    if (rc) {
+        hdb_record_free(r);
+        return rc;
+    }
+    return hdb_set_put(out, r, err);
+}
+
+static int set_num(hdb_set *out, const char *name, const char *key, double v, hk_error *err)
+{
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.17g", v);
+    return hdb_record_set_attr(hdb_set_find(out, name), key, buf, err);
+}
+
+/* "name1 name2 ..." of the lines or fenders. */
+static int set_names(hdb_set *out, const char *rec, const moor_berth *b, int lines,
+                     hk_error *err)
+{
+    size_t n = lines ? b->nlines : b->nfenders, len = 1;
+    for (size_t i = 0; i < n; i++)
+        len += strlen(lines ? b->lines[i].name : b->fenders[i].name) + 1;
+    char *s = calloc(len, 1);
+    if (!s)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    for (size_t i = 0; i < n; i++) {
+        if (i)
+            strcat(s, " ");
+        strcat(s, lines ? b->lines[i].name : b->fenders[i].name);
+    }
+    int rc = hdb_record_set_attr(hdb_set_find(out, rec), "columns", s, err);
+    free(s);
+    return rc;
+}
+
+static int run_attrs(hdb_set *out, const moor_options *opt, hk_error *err)
+{
+    int rc = set_num(out, "ts/time", "dt", opt->dt, err);
+    if (!rc)
+        rc = set_num(out, "ts/time", "ramp", opt->ramp, err);
+    if (!rc)
+        rc = hdb_record_set_attr(hdb_set_find(out, "ts/time"), "integrator", "rk4", err);
+    if (!rc)
+        rc = hdb_record_set_attr(hdb_set_find(out, "ts/motion"), "second_order",
+                                 opt->second_order ? "yes" : "no", err);
+    return rc;
+}
+
+static int berth_records(const moor_result *r, const moor_model *m, hdb_set *out,
+                         hk_error *err)
+{
+    int rc = HK_OK;
+    if (r->nlines) {
+        uint64_t d[2] = {r->nt, r->nlines};
+        rc = put_array(out, "ts/line_tension", 2, d, r->tension, "N",
+                       "mooring-line tension (0 when slack)", err);
+        if (!rc)
+            rc = set_names(out, "ts/line_tension", m->berth, 1, err);
+    }
+    if (!rc && r->nfenders) {
+        uint64_t d[2] = {r->nt, r->nfenders};
+        rc = put_array(out, "ts/fender_force", 2, d, r->fender_force, "N",
+                       "fender normal force (compression only)", err);
+        if (!rc)
+            rc = set_names(out, "ts/fender_force", m->berth, 0, err);
+    }
+    return rc;
+}
+
+static int equilibrium_record(const moor_result *r, hdb_set *out, hk_error *err)
+{
+    uint64_t d[1] = {6};
+    int rc = put_array(out, "moor/equilibrium", 1, d, r->equilibrium, "m, m, m, rad, rad, rad",
+                       "static equilibrium in calm water, the run's starting position", err);
+    if (!rc)
+        rc = set_num(out, "moor/equilibrium", "residual", r->residual, err);
+    if (!rc)
+        rc = set_num(out, "moor/equilibrium", "iterations", r->newton_iterations, err);
+    return rc;
+}
+
+static int phase_record(const moor_model *m, const moor_options *opt, hdb_set *out,
+                        hk_error *err)
+{
+    uint64_t d[1] = {m->nwaves};
+    int rc = put_array(out, "waves/phase", 1, d, m->phase, "rad",
+                       "component phases, redrawn by moorstep --seed", err);
+    if (!rc)
+        rc = set_num(out, "waves/phase", "seed", (double)opt->seed, err);
+    return rc;
+}
+
+/* stats/NAME [d][MOOR_NSTATS] (or [MOOR_NSTATS] for one channel) of the
+ * channel record ts/NAME already in out. */
+static int stats_record(hdb_set *out, const char *ts, const moor_options *opt, hk_error *err)
+{
+    const hdb_record *src = hdb_set_find(out, ts);
+    if (!src)
+        return HK_OK;
+    size_t nt = src->dims[0], nch = src->ndims > 1 ? src->dims[1] : 1;
+    double *st = malloc(nch * MOOR_NSTATS * sizeof *st);
+    if (!st)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    char name[HDB_MAX_NAME + 1];
+    snprintf(name, sizeof name, "stats/%s", ts + 3);
+    int rc = moor_stats(src->data, nt, nch, opt->dt, opt->ramp, st, err);
+    uint64_t d[2] = {nch, MOOR_NSTATS}, d1[1] = {MOOR_NSTATS};
+    const char *units = hdb_record_attr(src, "units");
+    if (!rc)
+        rc = put_array(out, name, src->ndims > 1 ? 2 : 1, src->ndims > 1 ? d : d1, st, units,
+                       "statistics after the ramp: max, min, mean, std, significant amplitude "
+                       "(2 std), most probable maximum", err);
+    free(st);
+    if (!rc)
+        rc = hdb_record_set_attr(hdb_set_find(out, name), "columns",
+                                 "max min mean std significant mpm", err);
+    if (!rc)
+        rc = hdb_record_set_attr(hdb_set_find(out, name), "source", ts, err);
+    if (!rc)
+        rc = set_num(out, name, "from_time", opt->ramp, err);
+    return rc;
+}
+
+static int all_stats(hdb_set *out, const moor_options *opt, hk_error *err)
+{
+    static const char *const names[] = {"ts/motion", "ts/wave_elevation", "ts/line_tension",
+                                        "ts/fender_force"};
+    int rc = HK_OK;
+    for (size_t i = 0; !rc && i < sizeof names / sizeof names[0]; i++)
+        rc = stats_record(out, names[i], opt, err);
+    return rc;
+}
+
+int moor_result_records(const moor_result *r, const moor_model *m, const moor_options *opt,
+                        hdb_set *out, hk_error *err)
+{
+    uint64_t d1[1] = {r->nt}, d2[2] = {r->nt, 6};
+    int rc = put_array(out, "ts/time", 1, d1, r->time, "s", "sample times", err);
+    if (!rc)
+        rc = put_array(out, "ts/motion", 2, d2, r->motion, "m, m, m, rad, rad, rad",
+                       "motions of the reference point (absolute: the equilibrium included)",
+                       err);
+    if (!rc)
+        rc = put_array(out, "ts/wave_elevation", 1, d1, r->elevation, "m",
+                       "incident-wave elevation at the origin, ramped", err);
+    if (!rc)
+        rc = run_attrs(out, opt, err);
+    if (!rc)
+        rc = berth_records(r, m, out, err);
+    if (!rc && m->berth)
+        rc = equilibrium_record(r, out, err);
+    if (!rc && opt->has_seed && m->nwaves)
+        rc = phase_record(m, opt, out, err);
+    if (!rc && opt->duration > opt->ramp + opt->dt)
+        rc = all_stats(out, opt, err);
+    return rc;
+}
+
+int moor_replaces(const char *name)
+{
+    return strncmp(name, "ts/", 3) == 0 || strncmp(name, "stats/", 6) == 0 ||
+           strncmp(name, "ts_stats/", 9) == 0 || strncmp(name, "decay/", 6) == 0 ||
+           strncmp(name, "moor/", 5) == 0 || strncmp(name, "spectrum", 8) == 0;
+}

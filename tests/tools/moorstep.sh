@@ -1,0 +1,98 @@
+#!/bin/bash
+# moorstep.sh -- runs moorstep as a user would (environment: MOORSTEP
+# WAMIT2DB IRF SPECBIN QTF HDB DATA BERTH WORK): records and shapes,
+# pass-through byte for byte, reproducibility, a rerun replaces its
+# records, --seed and --no-second-order, the shipped berth file, errors
+# with file:line:column, exit 1 and no file, usage errors exit 2.
+set -u
+mkdir -p "$WORK" && cd "$WORK" || exit 1
+rm -f ./*.hdb ./*.err
+fails=0
+fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+export SOURCE_DATE_EPOCH=1700000000
+
+"$WAMIT2DB" -q "$DATA/wamit/mss-tanker/tanker" | "$IRF" -q |
+    "$SPECBIN" -q --spectrum jonswap --hs 2.6 --tp 10 --bins 15 --range 0.425:1.125 \
+        --heading 180 --seed 1 - | "$QTF" -q >in.hdb || fail "making the input"
+
+# 1. records and shapes
+"$MOORSTEP" --berth "$DATA/moor/short.yaml" in.hdb -o out.hdb 2>out.err ||
+    fail "moorstep: $(cat out.err)"
+"$HDB" ls out.hdb >ls.txt || fail "hdb ls"
+for want in 'ts/time  *f64  \[2001\]  *s$' 'ts/motion  *f64  \[2001\]\[6\]  *m, m, m, rad, rad, rad' \
+            'ts/wave_elevation  *f64  \[2001\]  *m$' 'ts/line_tension  *f64  \[2001\]\[2\]  *N$' \
+            'ts/fender_force  *f64  \[2001\]\[2\]  *N$' 'moor/equilibrium  *f64  \[6\]'; do
+    grep -q "^$want" ls.txt || fail "no record matching '$want' in: $(cat ls.txt)"
+done
+last=$(tail -1 ls.txt | cut -d' ' -f1)
+case $last in history/*) ;; *) fail "history is not the last record ($last)" ;; esac
+grep -q '^moorstep: static equilibrium after .* residual' out.err || fail "no equilibrium report: $(cat out.err)"
+"$HDB" check out.hdb >/dev/null 2>&1 || fail "hdb check"
+# the pretension holds at the equilibrium (the first sample)
+"$HDB" cat out.hdb ts/line_tension | head -1 |
+    awk '{ if ($1 < 196132.99 || $1 > 196133.01 || $2 < 196132.99 || $2 > 196133.01) exit 1 }' ||
+    fail "pretension not at the equilibrium: $("$HDB" cat out.hdb ts/line_tension | head -1)"
+
+# 2. pass-through byte for byte: the input minus its end record is the prefix
+n=$(( $(wc -c <in.hdb) - 20 ))
+cmp -s <(head -c $n in.hdb) <(head -c $n out.hdb) || fail "pass-through not byte for byte"
+
+# 3. reproducible: the same input gives the same bytes; a pipe as a file
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" in.hdb >r1.hdb || fail "run 1"
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" in.hdb >r2.hdb || fail "run 2"
+cmp -s r1.hdb r2.hdb || fail "two runs differ"
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" <in.hdb >r3.hdb || fail "run from a pipe"
+cmp -s <("$HDB" cat r1.hdb ts/motion) <("$HDB" cat r3.hdb ts/motion) || fail "pipe and file differ"
+
+# 4. a rerun on its own output replaces the ts/ records
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --duration 100 out.hdb >rerun.hdb || fail "rerun"
+"$HDB" ls rerun.hdb >ls2.txt
+[ "$(grep -c '^ts/motion ' ls2.txt)" = 1 ] || fail "rerun: ts/motion not replaced"
+grep -q '^ts/time  *f64  \[1001\]' ls2.txt || fail "rerun: --duration not applied"
+
+# 5. --seed redraws the phases (same seed, same bytes); --no-second-order
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --seed 7 in.hdb >s7.hdb || fail "--seed 7"
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --seed 7 in.hdb >s7b.hdb || fail "--seed 7 again"
+cmp -s s7.hdb s7b.hdb || fail "--seed 7 twice differs"
+cmp -s <("$HDB" cat s7.hdb ts/motion) <("$HDB" cat out.hdb ts/motion) && fail "--seed changed nothing"
+"$HDB" cat s7.hdb waves/phase >/dev/null 2>&1 || fail "--seed: no waves/phase"
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --no-second-order in.hdb >n2.hdb || fail "--no-second-order"
+cmp -s <("$HDB" cat n2.hdb ts/motion) <("$HDB" cat out.hdb ts/motion) && fail "--no-second-order changed nothing"
+
+# 6. the shipped berth file parses and runs
+"$MOORSTEP" -q --berth "$BERTH" --duration 20 in.hdb >ship.hdb 2>ship.err || fail "shipped berth: $(cat ship.err)"
+"$HDB" ls ship.hdb | grep -q '^ts/line_tension  *f64  \[201\]\[4\]' || fail "shipped berth: not 4 lines"
+
+# 6b. stats/ records, --summary, --decay
+"$HDB" ls out.hdb | grep -q '^stats/motion  *f64  \[6\]\[6\]' || fail "no stats/motion"
+"$MOORSTEP" --summary -q --berth "$DATA/moor/short.yaml" in.hdb 2>sum.err >/dev/null || fail "--summary"
+grep -q '^moorstep: motion *surge *max' sum.err || fail "--summary output: $(cat sum.err)"
+"$MOORSTEP" --berth "$DATA/moor/short.yaml" --decay sway=0.3 --duration 300 in.hdb \
+    >decay.hdb 2>decay.err || fail "--decay: $(cat decay.err)"
+grep -q '^moorstep: free decay in sway from 0.3: period' decay.err || fail "--decay report: $(cat decay.err)"
+"$HDB" ls decay.hdb | grep -q '^decay/result  *f64  \[3\]' || fail "no decay/result"
+"$MOORSTEP" --berth x.yaml --decay bogus=1 in.hdb >/dev/null 2>u.err; rc=$?
+[ $rc = 2 ] || fail "--decay bogus: exit $rc"
+
+# 7. errors: exit 1, file:line:column, no output file
+"$MOORSTEP" --berth "$DATA/moor/bad-key.yaml" in.hdb -o bad.hdb 2>bad.err; rc=$?
+[ $rc = 1 ] || fail "bad key: exit $rc"
+grep -q "^moorstep: .*bad-key.yaml:8:5: line: unknown key 'stifness'" bad.err || fail "bad key message: $(cat bad.err)"
+[ -e bad.hdb ] && fail "bad key: output file left behind"
+"$HDB" rm -i in.hdb body/mass_matrix >nomass.hdb 2>/dev/null
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" nomass.hdb -o bad.hdb 2>bad.err; rc=$?
+[ $rc = 1 ] || fail "no mass matrix: exit $rc"
+grep -q "body/mass_matrix" bad.err || fail "no mass matrix message: $(cat bad.err)"
+[ -e bad.hdb ] && fail "no mass matrix: output file left behind"
+
+# 8. usage errors: exit 2
+"$MOORSTEP" in.hdb >/dev/null 2>u.err; rc=$?
+[ $rc = 2 ] || fail "no --berth: exit $rc"
+"$MOORSTEP" --berth x.yaml --bogus in.hdb >/dev/null 2>u.err; rc=$?
+[ $rc = 2 ] || fail "unknown option: exit $rc"
+"$MOORSTEP" --berth x.yaml --dt -1 in.hdb >/dev/null 2>u.err; rc=$?
+[ $rc = 2 ] || fail "negative --dt: exit $rc"
+"$MOORSTEP" --help | grep -q '^Usage: moorstep' || fail "--help"
+
+[ $fails = 0 ] && echo "moorstep.sh: all passed"
+exit $((fails > 0))

@@ -1,0 +1,379 @@
+/* moorstep -- time-domain motions, line tensions and fender forces of a
+ * moored ship in waves.  See moorstep(1) and share/doc/moor.md. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "hdb.h"
+#include "moor.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static const char usage_text[] =
+    "Usage: moorstep --berth FILE.yaml [options] [IN] > OUT\n"
+    "Integrates the moored ship's equation of motion (Cummins, RK4) in the waves of\n"
+    "IN (waves/..., hydro/excitation, irf/L, qtf/diagonal) with the lines, fenders and\n"
+    "run settings of the berth file; writes ts/time, ts/motion, ts/wave_elevation,\n"
+    "ts/line_tension, ts/fender_force, moor/equilibrium; every other record passes\n"
+    "through (IN default stdin).\n"
+    "\n"
+    "Options:\n"
+    "      --berth FILE       the berth file (YAML; share/doc/moor.md)\n"
+    "      --seed N           redraw the wave phases from seed N (0 .. 2^64 - 1)\n"
+    "      --no-second-order  leave out the slow-drift load of qtf/diagonal\n"
+    "      --decay MODE=A     free decay in calm water from the equilibrium offset by A\n"
+    "                         (m or rad) in MODE (surge .. yaw or 1 .. 6): natural\n"
+    "                         period and logarithmic decrement (record decay/result)\n"
+    "      --summary          print the statistics of the run on stderr\n"
+    "      --dt S             time step (overrides run: dt)\n"
+    "      --duration S       length of the run (overrides run: duration)\n"
+    "      --ramp S           cosine ramp of the wave loads (overrides run: ramp)\n"
+    "  -o FILE                write to FILE (atomically) instead of stdout\n"
+    "  -q, --quiet            no report on stderr\n"
+    "      --help             this help\n"
+    "      --version          the version\n"
+    "\n"
+    "Exit status: 0 success, 1 failure, 2 usage error.\n";
+
+typedef struct args {
+    const char *in, *out, *berth;
+    int quiet, no_second_order, has_seed, summary;
+    int decay_mode;              /* 0 .. 5, or -1 */
+    double decay_amplitude;
+    unsigned long long seed;
+    double dt, duration, ramp;   /* < 0: from the berth file */
+} args;
+
+static const char *value_of(int argc, char **argv, int *i, const char *name)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) == 0 && a[n] == '=')
+        return a + n + 1;
+    if (strcmp(a, name) == 0 && *i + 1 < argc)
+        return argv[++*i];
+    return NULL;
+}
+
+static int is_opt(const char *a, const char *name)
+{
+    size_t n = strlen(name);
+    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
+}
+
+static int number(const hk_tool *tool, const char *name, const char *v, int zero_ok,
+                  double *out)
+{
+    if (!v)
+        return hk_cli_usage(tool, "%s needs a value", name);
+    if (hk_parse_double(v, out, 0) != 0 || !(*out > 0 || (zero_ok && *out == 0)))
+        return hk_cli_usage(tool, "%s: '%s' is not a %s number", name, v,
+                            zero_ok ? "non-negative" : "positive");
+    return 0;
+}
+
+static int parse_seed(const hk_tool *tool, const char *v, args *a)
+{
+    char *end;
+    if (!v || !*v || *v == '-')
+        return hk_cli_usage(tool, "--seed: expected an integer 0 .. 2^64 - 1");
+    a->seed = strtoull(v, &end, 10);
+    if (*end)
+        return hk_cli_usage(tool, "--seed: '%s' is not an integer", v);
+    a->has_seed = 1;
+    return 0;
+}
+
+static const char *const mode_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+/* --decay MODE=A */
+static int parse_decay(const hk_tool *tool, const char *v, args *a)
+{
+    const char *eq = v ? strchr(v, '=') : NULL;
+    if (!eq)
+        return hk_cli_usage(tool, "--decay: expected MODE=AMPLITUDE (e.g. sway=1)");
+    size_t n = (size_t)(eq - v);
+    a->decay_mode = -1;
+    for (int i = 0; i < 6; i++)
+        if ((strlen(mode_names[i]) == n && strncmp(v, mode_names[i], n) == 0) ||
+            (n == 1 && v[0] == '1' + i))
+            a->decay_mode = i;
+    if (a->decay_mode < 0)
+        return hk_cli_usage(tool, "--decay: '%.*s' is not a mode (surge .. yaw or 1 .. 6)",
+                            (int)n, v);
+    if (hk_parse_double(eq + 1, &a->decay_amplitude, 0) != 0 || a->decay_amplitude == 0)
+        return hk_cli_usage(tool, "--decay: '%s' is not a non-zero amplitude", eq + 1);
+    return 0;
+}
+
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+{
+    if (strcmp(argv[*i], "--summary") == 0) {
+        a->summary = 1;
+        return 0;
+    }
+    if (is_opt(argv[*i], "--decay"))
+        return parse_decay(tool, value_of(argc, argv, i, "--decay"), a);
+    const char *s = argv[*i];
+    if (strcmp(s, "-q") == 0 || strcmp(s, "--quiet") == 0) {
+        a->quiet = 1;
+        return 0;
+    }
+    if (strcmp(s, "--no-second-order") == 0) {
+        a->no_second_order = 1;
+        return 0;
+    }
+    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+        a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
+                                      : value_of(argc, argv, i, "--output");
+        return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
+    }
+    if (is_opt(s, "--berth")) {
+        a->berth = value_of(argc, argv, i, "--berth");
+        return a->berth ? 0 : hk_cli_usage(tool, "--berth needs a file name");
+    }
+    if (is_opt(s, "--seed"))
+        return parse_seed(tool, value_of(argc, argv, i, "--seed"), a);
+    if (is_opt(s, "--dt"))
+        return number(tool, "--dt", value_of(argc, argv, i, "--dt"), 0, &a->dt);
+    if (is_opt(s, "--duration"))
+        return number(tool, "--duration", value_of(argc, argv, i, "--duration"), 0,
+                      &a->duration);
+    if (is_opt(s, "--ramp"))
+        return number(tool, "--ramp", value_of(argc, argv, i, "--ramp"), 1, &a->ramp);
+    return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+/* Returns -1 to go on, or an exit code. */
+static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->dt = a->duration = a->ramp = -1;
+    a->decay_mode = -1;
+    int only_paths = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!only_paths && strcmp(s, "--help") == 0) {
+            fputs(usage_text, stdout);
+            return HK_EXIT_OK;
+        }
+        if (!only_paths && strcmp(s, "--version") == 0)
+            return hk_cli_version(tool);
+        if (!only_paths && strcmp(s, "--") == 0) {
+            only_paths = 1;
+            continue;
+        }
+        if (!only_paths && s[0] == '-' && s[1] != 0) {
+            int rc = parse_option(tool, argc, argv, &i, a);
+            if (rc)
+                return rc;
+            continue;
+        }
+        if (a->in)
+            return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
+        a->in = s;
+    }
+    if (!a->berth)
+        return hk_cli_usage(tool, "--berth FILE.yaml is required");
+    return -1;
+}
+
+static void options_from(const args *a, const moor_berth *b, moor_options *o)
+{
+    moor_options_init(o);
+    o->dt = a->dt > 0 ? a->dt : b->dt;
+    o->duration = a->duration > 0 ? a->duration : b->duration;
+    o->ramp = a->ramp >= 0 ? a->ramp : b->ramp;
+    o->second_order = !a->no_second_order;
+    o->equilibrium = b->equilibrium;
+    o->calm = a->decay_mode >= 0;
+    o->has_seed = a->has_seed;
+    o->seed = a->seed;
+}
+
+/* Reads the input and drops the records a previous run of moorstep wrote. */
+static int read_input(const char *path, hdb_set **set, const char **label, hk_error *err)
+{
+    FILE *fp;
+    int rc = hk_cli_open_input(path, &fp, label, err);
+    if (rc)
+        return rc;
+    rc = hdb_read_set(fp, *label, set, err);
+    hk_cli_close_input(fp);
+    for (size_t i = 0; !rc && i < (*set)->n;)
+        if (moor_replaces((*set)->recs[i]->name))
+            hdb_set_remove(*set, (*set)->recs[i]->name);
+        else
+            i++;
+    return rc;
+}
+
+static void report(const hk_tool *tool, const moor_model *m, const moor_result *r)
+{
+    if (!m->berth || (m->berth->nlines == 0 && m->berth->nfenders == 0))
+        return;
+    const double *x = r->equilibrium;
+    fprintf(stderr,
+            "%s: static equilibrium after %d Newton iterations, residual %.3g N: "
+            "surge %.4f m, sway %.4f m, heave %.4f m, roll %.5f, pitch %.5f, yaw %.5f rad\n",
+            tool->name, r->newton_iterations, r->residual, x[0], x[1], x[2], x[3], x[4], x[5]);
+}
+
+/* decay/result: period, log decrement, damping ratio of the free decay. */
+static int decay_record(const hk_tool *tool, const args *a, const moor_result *r,
+                        const double start[6], hdb_set *set, hk_error *err)
+{
+    int k = a->decay_mode;
+    double centre = start[k] - a->decay_amplitude, T, d;
+    size_t peaks;
+    int rc = moor_decay_analysis(r, k, centre, &T, &d, &peaks, err);
+    if (rc)
+        return rc;
+    double v[3] = {T, d, d / sqrt(4 * M_PI * M_PI + d * d)};
+    hdb_record *rec;
+    uint64_t dims[1] = {3};
+    char buf[64];
+    rc = hdb_record_new(&rec, "decay/result", HDB_F64, 1, dims, err);
+    if (rc)
+        return rc;
+    memcpy(rec->data, v, sizeof v);
+    rc = hdb_record_describe(rec, "s, 1, 1", "free decay: natural period, logarithmic "
+                             "decrement, damping ratio", err);
+    if (!rc)
+        rc = hdb_record_set_attr(rec, "mode", mode_names[k], err);
+    snprintf(buf, sizeof buf, "%.17g", a->decay_amplitude);
+    if (!rc)
+        rc = hdb_record_set_attr(rec, "amplitude", buf, err);
+    snprintf(buf, sizeof buf, "%zu", peaks);
+    if (!rc)
+        rc = hdb_record_set_attr(rec, "peaks", buf, err);
+    if (!rc)
+        rc = hdb_record_set_attr(rec, "columns", "period logdec damping_ratio", err);
+    if (rc) {
+        hdb_record_free(rec);
+        return rc;
+    }
+    if (!a->quiet)
+        fprintf(stderr, "%s: free decay in %s from %g: period %.4f s, log decrement %.5f, "
+                "damping ratio %.5f (%zu peaks)\n", tool->name, mode_names[k],
+                a->decay_amplitude, T, d, v[2], peaks);
+    return hdb_set_put(set, rec, err);
+}
+
+static void summary_of(const hk_tool *tool, const hdb_set *set, const char *name,
+                       const char *what)
+{
+    const hdb_record *r = hdb_set_find(set, name);
+    if (!r)
+        return;
+    const double *s = r->data;
+    size_t n = r->ndims > 1 ? r->dims[0] : 1;
+    for (size_t i = 0; i < n; i++, s += MOOR_NSTATS) {
+        char label[32];
+        if (strcmp(what, "motion") == 0)
+            snprintf(label, sizeof label, "%s", mode_names[i]);
+        else
+            snprintf(label, sizeof label, "%zu", i + 1);
+        fprintf(stderr, "%s: %-6s %-6s max %11.5g  min %11.5g  mean %11.5g  std %11.5g  "
+                "sig %11.5g  mpm %11.5g\n", tool->name, what, label, s[0], s[1], s[2], s[3],
+                s[4], s[5]);
+    }
+}
+
+static void summary(const hk_tool *tool, const hdb_set *set)
+{
+    summary_of(tool, set, "stats/wave_elevation", "wave");
+    summary_of(tool, set, "stats/motion", "motion");
+    summary_of(tool, set, "stats/line_tension", "line");
+    summary_of(tool, set, "stats/fender_force", "fender");
+}
+
+/* The static equilibrium with every pretension holding there: Newton with
+ * the lines pulling with their pretensions, then the unstretched lengths
+ * from the geometry, then Newton on the real lines as a check. */
+static int equilibrium(moor_model *m, moor_berth *b, double x[6], double *res, int *it,
+                       hk_error *err)
+{
+    int rc = moor_equilibrium(m, 1, x, res, it, err);
+    if (!rc) {
+        moor_berth_retension(b, m->reference, x);
+        rc = moor_equilibrium(m, 0, x, res, it, err);
+    }
+    return rc;
+}
+
+static int simulate(const hk_tool *tool, const args *a, moor_berth *b, hdb_set *set,
+                    const char *label, hk_error *err)
+{
+    moor_options opt;
+    moor_model m;
+    moor_result r;
+    memset(&r, 0, sizeof r);
+    options_from(a, b, &opt);
+    int rc = moor_model_load(&m, set, label, b, &opt, err);
+    if (rc)
+        return rc;
+    double start[6] = {0}, res = 0;
+    int it = 0;
+    if (opt.equilibrium && (b->nlines || b->nfenders))
+        rc = equilibrium(&m, b, start, &res, &it, err);
+    double eq[6];
+    memcpy(eq, start, sizeof eq);
+    if (!rc && a->decay_mode >= 0)
+        start[a->decay_mode] += a->decay_amplitude;
+    if (!rc) {
+        hk_progress(tool, "integrating %g s\r", opt.duration);
+        rc = moor_run(&m, &opt, start, &r, err);
+        hk_progress_done(tool);
+    }
+    if (!rc) {
+        memcpy(r.equilibrium, eq, sizeof eq);
+        r.residual = res;
+        r.newton_iterations = it;
+        rc = moor_result_records(&r, &m, &opt, set, err);
+    }
+    if (!rc && a->decay_mode >= 0)
+        rc = decay_record(tool, a, &r, start, set, err);
+    if (!rc && !a->quiet)
+        report(tool, &m, &r);
+    if (!rc && a->summary)
+        summary(tool, set);
+    moor_result_free(&r);
+    moor_model_free(&m);
+    return rc;
+}
+
+static int run(const hk_tool *tool, const args *a, hk_error *err)
+{
+    moor_berth b;
+    moor_berth_init(&b);
+    hdb_set *set = NULL;
+    const char *label = NULL;
+    int rc = moor_berth_read(&b, a->berth, err);
+    if (!rc)
+        rc = read_input(a->in, &set, &label, err);
+    if (!rc)
+        rc = simulate(tool, a, &b, set, label, err);
+    if (!rc)
+        rc = hk_cli_write_set(tool, set, a->out, err);
+    hdb_set_free(set);
+    moor_berth_free(&b);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    hk_tool tool;
+    hk_cli_init(&tool, "moorstep", argc, argv);
+    args a;
+    int code = parse_args(&tool, argc, argv, &a);
+    if (code >= 0)
+        return code;
+    hk_error err;
+    int rc = run(&tool, &a, &err);
+    return hk_cli_finish(&tool, rc, &err);
+}
