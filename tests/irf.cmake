@@ -1,7 +1,9 @@
 # The impulse responses: unit tests of the quadrature and the library on
-# closed forms and real data, and the irf tool run as a user would.
+# closed forms and real data, the exciting-force IRF and the state-space
+# models, and the irf tool run as a user would.
 if(TARGET hk_irf AND TARGET hk_wamit)
   hk_unit_test(test_irf hk_irf hk_wamit hk_hdb m)
+  hk_unit_test(test_irf_models hk_irf hk_wamit hk_hdb m)
 endif()
 if(TARGET irf AND TARGET wamit2db AND TARGET hdb)
   find_program(HK_BASH_IRF bash)

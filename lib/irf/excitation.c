@@ -35,10 +35,8 @@ int irf_excitation(const irf_input *in, irf_result *r, hk_error *err)
                 fre[e] = fre[nf + e];
                 fim[e] = 0;
             }
-        rc = irf_filon(x, nx, fre, nf, r->t, nt, c, NULL, err);
+        rc = irf_filon_pair(x, nx, fre, fim, nf, r->t, nt, c, s, err);
     }
-    if (!rc)
-        rc = irf_filon(x, nx, fim, nf, r->t, nt, NULL, s, err);
     if (!rc) {
         for (size_t j = 0; j < nt; j++) {
             r->te[nt - 1 + j] = r->t[j];

@@ -51,7 +51,10 @@ typedef struct irf_result {
     size_t nt, mm, m;
     double dt;
     double *t;          /* [nt] */
-    double *K, *L, *LA; /* [nt][mm] */
+    double *K, *L, *LA; /* [nt][mm], the data of kernel_rec */
+    /* irf/K, irf/L, irf/L_added_mass, computed in place; NULL once handed
+     * to the output set (K, L, LA then stay valid as long as it lives) */
+    hdb_record *kernel_rec[3];
     double *ainf;       /* [mm] the A_inf used */
     int ainf_estimated;
     double *ainf_spread; /* [m] relative spread of the Ogilvie estimate, diagonal */
@@ -69,9 +72,25 @@ typedef struct irf_result {
     size_t ss_nmax;
     long long *ss_order; /* [mm] */
     double *ss_a, *ss_b, *ss_c, *ss_err; /* [mm][n][n], [mm][n], [mm][n], [mm] */
+    double *ss_step;    /* [mm] Hankel step of the fit */
 } irf_result;
 
 void irf_result_free(irf_result *r);
+
+/* One product with a shared table: out[j*nf + e] = alpha * int f_e(x)
+ * cos(x y_j) dx (or sin when sine), f [nx][nf]. */
+typedef struct irf_filon_job {
+    int sine;
+    const double *f;
+    size_t nf;      /* 0: skipped */
+    double *out;    /* [ny][nf] */
+    double alpha;
+} irf_filon_job;
+
+/* irf_filon for several functions and kinds at once: the cosine and sine
+ * tables are built once per block of points and applied to every job. */
+int irf_filon_jobs(const double *x, size_t nx, const double *y, size_t ny,
+                   const irf_filon_job *jobs, size_t njobs, hk_error *err);
 
 /* irf_filon with the cosine integral taken of fc and the sine integral of
  * fs (both [nx][nf]), sharing one trigonometric table. */
@@ -84,17 +103,19 @@ void irf_grid_free(irf_grid *g);
  * info.  bw: the same for B / w (B_0 / w_0 at w = 0). */
 int irf_tail_damping(const irf_grid *g, const irf_input *in, int tail, double *bx,
                      double *bw, irf_tail_info *info, hk_error *err);
-/* A - A_inf at the grid nodes: A(w_0) - A_inf at w = 0, the tail
- * -K(0) / w^2 above (k0[mm] = K at t = 0). */
-void irf_tail_added_mass(const irf_grid *g, const irf_input *in, const double *ainf,
-                         const double *k0, double *ax);
+/* A - A_inf at the grid nodes (A(w_0) - A_inf at w = 0, the tail -K(0) / w^2
+ * above) is linear in A_inf and K(0), which are known only after the
+ * transforms: it is ax[k][e] - A_inf[e] shapes[k][0] + K_e(0) shapes[k][1]
+ * with ax ([nx][mm]) the data (0 on the tail), shapes ([nx][2]) 1 on the
+ * data nodes and -1/w^2 on the tail. */
+void irf_tail_added_mass(const irf_grid *g, const irf_input *in, double *ax, double *shapes);
 
 int irf_excitation(const irf_input *in, irf_result *r, hk_error *err);
 int irf_summary(const irf_result *r, const irf_input *in, const irf_options *opt,
                 irf_report *rep, hk_error *err);
 int irf_state_space(irf_result *r, double tol, int max_order, hk_error *err);
-int irf_records(const irf_result *r, const irf_input *in, const irf_options *opt,
-                hdb_set *out, hk_error *err);
+int irf_records(irf_result *r, const irf_input *in, const irf_options *opt, hdb_set *out,
+                hk_error *err);
 int irf_report_add(irf_report *rep, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))

@@ -213,31 +213,43 @@ static void mark_negligible(const irf_input *in, unsigned char *neg)
     free(s);
 }
 
-/* max |a - b| over n rows of stride mm at entry e, relative to the entry's
- * max |b|, floored by the diagonal scales (ref_ii, ref_jj). */
-static double max_abs(const double *b, size_t n, size_t mm, size_t e)
+/* Row-wise maxima over n rows of mm entries: amax[e] = max_k |b[k][e]|,
+ * dmax[e] = max_k |a[k][e] - b[k][e]| (contiguous over the entries). */
+static void column_maxima(const double *a, const double *b, size_t n, size_t mm, double *amax,
+                          double *dmax)
 {
-    double r = 0;
-    for (size_t k = 0; k < n; k++)
-        r = fmax(r, fabs(b[k * mm + e]));
-    return r;
+    memset(amax, 0, mm * sizeof *amax);
+    memset(dmax, 0, mm * sizeof *dmax);
+    for (size_t k = 0; k < n; k++) {
+        const double *ak = a + k * mm, *bk = b + k * mm;
+        for (size_t e = 0; e < mm; e++) {
+            double v = fabs(bk[e]), d = fabs(ak[e] - bk[e]);
+            amax[e] = v > amax[e] ? v : amax[e];
+            dmax[e] = d > dmax[e] ? d : dmax[e];
+        }
+    }
 }
 
-static void relative_errors(const double *a, const double *b, size_t n, size_t m,
-                            const unsigned char *neg, double *out)
+/* out[e] = max |a - b| over n rows of entry e, relative to the entry's
+ * max |b|, floored by the diagonal scales (ref_ii, ref_jj); 0 for
+ * negligible entries. */
+static int relative_errors(const double *a, const double *b, size_t n, size_t m,
+                           const unsigned char *neg, double *out, hk_error *err)
 {
     size_t mm = m * m;
+    double *amax = malloc(2 * mm * sizeof *amax);
+    if (!amax)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    double *dmax = amax + mm;
+    column_maxima(a, b, n, mm, amax, dmax);
     for (size_t i = 0; i < m; i++)
         for (size_t j = 0; j < m; j++) {
             size_t e = i * m + j;
-            double d = 0;
-            for (size_t k = 0; k < n; k++)
-                d = fmax(d, fabs(a[k * mm + e] - b[k * mm + e]));
-            double ref = fmax(max_abs(b, n, mm, e),
-                              IRF_ERROR_FLOOR * sqrt(max_abs(b, n, mm, i * m + i) *
-                                                     max_abs(b, n, mm, j * m + j)));
-            out[e] = neg[e] || !(ref > 0) ? 0 : d / ref;
+            double ref = fmax(amax[e], IRF_ERROR_FLOOR * sqrt(amax[i * m + i] * amax[j * m + j]));
+            out[e] = neg[e] || !(ref > 0) ? 0 : dmax[e] / ref;
         }
+    free(amax);
+    return HK_OK;
 }
 
 /* ---- the time grid ---------------------------------------------------------------- */
@@ -391,20 +403,20 @@ static void ogilvie(const irf_input *in, const double *s, irf_result *r)
 
 /* ---- the kernels ---------------------------------------------------------------------- */
 
-static void scale(double *v, size_t n, double f)
-{
-    for (size_t i = 0; i < n; i++)
-        v[i] *= f;
-}
-
 static int alloc_result(irf_result *r, size_t nw, size_t m)
 {
-    size_t mm = m * m, ntm = r->nt * mm;
+    size_t mm = m * m;
     r->m = m;
     r->mm = mm;
-    r->K = malloc(ntm * sizeof *r->K);
-    r->L = malloc(ntm * sizeof *r->L);
-    r->LA = malloc(ntm * sizeof *r->LA);
+    static const char *const names[3] = {"irf/K", "irf/L", "irf/L_added_mass"};
+    uint64_t dims[3] = {r->nt, m, m};
+    double **data[3] = {&r->K, &r->L, &r->LA};
+    for (int i = 0; i < 3; i++) {
+        hk_error e;
+        if (hdb_record_new(&r->kernel_rec[i], names[i], HDB_F64, 3, dims, &e) != HK_OK)
+            return 0;
+        *data[i] = r->kernel_rec[i]->data;
+    }
     r->ainf = malloc(mm * sizeof *r->ainf);
     r->ainf_spread = calloc(m, sizeof *r->ainf_spread);
     r->memory = calloc(mm, sizeof *r->memory);
@@ -414,16 +426,15 @@ static int alloc_result(irf_result *r, size_t nw, size_t m)
     r->negligible = calloc(mm, 1);
     r->Brec = malloc(nw * mm * sizeof *r->Brec);
     r->Arec = malloc(nw * mm * sizeof *r->Arec);
-    return r->K && r->L && r->LA && r->ainf && r->ainf_spread && r->memory && r->ldiff &&
+    return r->ainf && r->ainf_spread && r->memory && r->ldiff &&
            r->berr && r->aerr && r->negligible && r->Brec && r->Arec;
 }
 
 void irf_result_free(irf_result *r)
 {
     free(r->t);
-    free(r->K);
-    free(r->L);
-    free(r->LA);
+    for (int i = 0; i < 3; i++)
+        hdb_record_free(r->kernel_rec[i]);
     free(r->ainf);
     free(r->ainf_spread);
     free(r->memory);
@@ -441,6 +452,7 @@ void irf_result_free(irf_result *r)
     free(r->ss_b);
     free(r->ss_c);
     free(r->ss_err);
+    free(r->ss_step);
     memset(r, 0, sizeof *r);
 }
 
@@ -473,15 +485,44 @@ static int check_errors(const irf_input *in, irf_result *r, hk_error *err)
     double *ref = malloc(nw * mm * sizeof *ref);
     if (!ref)
         return hk_fail(err, HK_ENOMEM, "out of memory");
-    relative_errors(r->LA, r->L, r->nt, in->m, r->negligible, r->ldiff);
-    relative_errors(r->Brec, in->B, nw, in->m, r->negligible, r->berr);
+    int rc = relative_errors(r->LA, r->L, r->nt, in->m, r->negligible, r->ldiff, err);
+    if (!rc)
+        rc = relative_errors(r->Brec, in->B, nw, in->m, r->negligible, r->berr, err);
     for (size_t k = 0; k < nw; k++)
         for (size_t e = 0; e < mm; e++)
             ref[k * mm + e] = in->A[k * mm + e] - r->ainf[e];
-    relative_errors(r->Arec, ref, nw, in->m, r->negligible, r->aerr);
+    if (!rc)
+        rc = relative_errors(r->Arec, ref, nw, in->m, r->negligible, r->aerr, err);
     free(ref);
-    memory_lengths(r);
-    return HK_OK;
+    if (!rc)
+        memory_lengths(r);
+    return rc;
+}
+
+/* K, L and the added-mass part of L_added_mass in one pass over the
+ * trigonometric tables (the A_inf and K(0) parts follow in finish_la). */
+static int kernels(const irf_grid *g, const double *bx, const double *bw, const double *ax,
+                   const double *shapes, double *qr, irf_result *r, hk_error *err)
+{
+    size_t mm = r->mm;
+    irf_filon_job jobs[4] = {{0, bx, mm, r->K, 2 / IRF_PI},
+                             {1, bw, mm, r->L, 2 / IRF_PI},
+                             {0, ax, mm, r->LA, 2 / IRF_PI},
+                             {0, shapes, 2, qr, 2 / IRF_PI}};
+    return irf_filon_jobs(g->x, g->nx, r->t, r->nt, jobs, 4, err);
+}
+
+/* L_added_mass = (2/pi) int (ax - A_inf shape_0 + K(0) shape_1) cos: adds
+ * the last two terms, given qr = their transforms. */
+static void finish_la(irf_result *r, const double *qr)
+{
+    size_t mm = r->mm;
+    for (size_t j = 0; j < r->nt; j++) {
+        double q = qr[2 * j], p = qr[2 * j + 1];
+        double *la = r->LA + j * mm;
+        for (size_t e = 0; e < mm; e++)
+            la[e] += r->K[e] * p - r->ainf[e] * q;
+    }
 }
 
 static int radiation(const irf_input *in, const irf_options *opt, irf_result *r,
@@ -489,15 +530,16 @@ static int radiation(const irf_input *in, const irf_options *opt, irf_result *r,
 {
     irf_grid g = {0};
     size_t mm = in->mm;
-    double *bx = NULL, *bw = NULL, *ax = NULL, *s = NULL;
+    double *bx = NULL, *bw = NULL, *ax = NULL, *shapes = NULL, *qr = NULL, *s = NULL;
     int rc = irf_grid_build(&g, in, opt->tail, err);
     if (!rc) {
         bx = malloc(g.nx * mm * sizeof *bx);
         bw = malloc(g.nx * mm * sizeof *bw);
         ax = malloc(g.nx * mm * sizeof *ax);
+        shapes = malloc(2 * g.nx * sizeof *shapes);
         s = malloc(in->nw * mm * sizeof *s);
         r->negligible = calloc(mm, 1);
-        if (!bx || !bw || !ax || !s || !r->negligible)
+        if (!bx || !bw || !ax || !shapes || !s || !r->negligible)
             rc = hk_fail(err, HK_ENOMEM, "out of memory");
     }
     if (!rc)
@@ -509,19 +551,19 @@ static int radiation(const irf_input *in, const irf_options *opt, irf_result *r,
     if (!rc) {
         unsigned char *neg = r->negligible;
         r->negligible = NULL;   /* alloc_result makes a fresh one */
-        if (!alloc_result(r, in->nw, in->m))
+        qr = malloc(2 * r->nt * sizeof *qr);
+        if (!alloc_result(r, in->nw, in->m) || !qr)
             rc = hk_fail(err, HK_ENOMEM, "out of memory for %zu time steps", r->nt);
         else
             memcpy(r->negligible, neg, mm);
         free(neg);
     }
-    if (!rc)
-        rc = irf_filon_pair(g.x, g.nx, bx, bw, mm, r->t, r->nt, r->K, r->L, err);
     if (!rc) {
-        scale(r->K, r->nt * mm, 2 / IRF_PI);
-        scale(r->L, r->nt * mm, 2 / IRF_PI);
-        rc = reconstruct(in, r, s, err);
+        irf_tail_added_mass(&g, in, ax, shapes);
+        rc = kernels(&g, bx, bw, ax, shapes, qr, r, err);
     }
+    if (!rc)
+        rc = reconstruct(in, r, s, err);
     if (!rc) {
         if (in->ainf) {
             memcpy(r->ainf, in->ainf, mm * sizeof *r->ainf);
@@ -529,17 +571,15 @@ static int radiation(const irf_input *in, const irf_options *opt, irf_result *r,
             r->ainf_estimated = 1;
             ogilvie(in, s, r);
         }
-        irf_tail_added_mass(&g, in, r->ainf, r->K, ax);
-        rc = irf_filon(g.x, g.nx, ax, mm, r->t, r->nt, r->LA, NULL, err);
-    }
-    if (!rc) {
-        scale(r->LA, r->nt * mm, 2 / IRF_PI);
+        finish_la(r, qr);
         rc = check_errors(in, r, err);
     }
     irf_grid_free(&g);
     free(bx);
     free(bw);
     free(ax);
+    free(shapes);
+    free(qr);
     free(s);
     return rc;
 }

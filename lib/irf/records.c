@@ -30,6 +30,19 @@ static int put(hdb_set *out, const char *name, hdb_type type, int nd, const uint
     return hdb_set_put(out, r, err);
 }
 
+/* Hands rec (owned, data filled in) to out with its description; rec stays
+ * valid, owned by out, on success. */
+static int put_filled(hdb_set *out, hdb_record *rec, const char *units, const char *desc,
+                      hk_error *err)
+{
+    int rc = hdb_record_describe(rec, units, desc, err);
+    if (rc) {
+        hdb_record_free(rec);
+        return rc;
+    }
+    return hdb_set_put(out, rec, err);
+}
+
 static void tail_text(const irf_result *r, const irf_input *in, int tail, char *s, size_t n)
 {
     double wn = in->w[in->nw - 1];
@@ -49,13 +62,20 @@ static void tail_text(const irf_result *r, const irf_input *in, int tail, char *
         snprintf(s + k, n - (size_t)k, "; A - A_inf ~ -K(0)/w^2 (joined linearly)");
 }
 
+static const char desc_K[] =
+    "velocity kernel K(t) = (2/pi) int B(w) cos(w t) dw (Cummins: int K(t-s) x'(s) ds)";
+static const char desc_L[] =
+    "acceleration kernel L(t) = (2/pi) int B(w)/w sin(w t) dw (int L(t-s) x''(s) ds)";
+static const char desc_LA[] = "acceleration kernel from the added mass, (2/pi) int (A(w) - "
+                              "A_inf) cos(w t) dw: the check of irf/L";
+
 static const char low_text[] = "B falls linearly to 0 from w_0 to w = 0 (B/w constant there); "
                                "A held at A(w_0)";
 
-static int put_kernels(const irf_result *r, const irf_input *in, const irf_options *opt,
+static int put_kernels(irf_result *r, const irf_input *in, const irf_options *opt,
                        hdb_set *out, hk_error *err)
 {
-    uint64_t m = r->m, d1[1] = {r->nt}, d3[3] = {r->nt, m, m};
+    uint64_t d1[1] = {r->nt};
     char tail[600], buf[400];
     tail_text(r, in, opt->tail, tail, sizeof tail);
     hdb_record *rec;
@@ -69,16 +89,11 @@ static int put_kernels(const irf_result *r, const irf_input *in, const irf_optio
         snprintf(buf, sizeof buf, "dt: %s; tmax: %s", r->dt_rule, r->tmax_rule);
         rc = hdb_record_set_attr(rec, "rule", buf, err);
     }
-    const char *names[3] = {"irf/K", "irf/L", "irf/L_added_mass"};
-    const double *data[3] = {r->K, r->L, r->LA};
-    const char *descs[3] = {
-        "velocity kernel K(t) = (2/pi) int B(w) cos(w t) dw (Cummins: int K(t-s) x'(s) ds)",
-        "acceleration kernel L(t) = (2/pi) int B(w)/w sin(w t) dw (int L(t-s) x''(s) ds)",
-        "acceleration kernel from the added mass, (2/pi) int (A(w) - A_inf) cos(w t) dw: the "
-        "check of irf/L"};
+    const char *const descs[3] = {desc_K, desc_L, desc_LA};
     for (int i = 0; i < 3 && !rc; i++) {
-        rc = put(out, names[i], HDB_F64, 3, d3, data[i], i ? units_L : units_K, descs[i], &rec,
-                 err);
+        rec = r->kernel_rec[i];
+        r->kernel_rec[i] = NULL;   /* out owns it now, whatever happens */
+        rc = put_filled(out, rec, i ? units_L : units_K, descs[i], err);
         if (!rc)
             rc = hdb_record_set_attr(rec, "quadrature", "Filon, exact for the piecewise-linear "
                                      "interpolant between the frequencies", err);
@@ -165,8 +180,9 @@ static int put_state_space(const irf_result *r, hdb_set *out, hk_error *err)
                  "state-space model of K_ij (0: negligible entry or no stable fit)", NULL, err);
     if (!rc)
         rc = put(out, "irf/ss_a", HDB_F64, 4, d4, r->ss_a, "1/s", "state matrix a of K_ij, "
-                 "leading ss_order x ss_order block, zero-padded: x' = a x + b u, y = c x",
-                 NULL, err);
+                 "leading ss_order x ss_order block, zero-padded: x' = a x + b u, y = c x; "
+                 "real modal form (s on the diagonal for a real pole, [s w; -w s] blocks for "
+                 "a pair s +- i w)", NULL, err);
     if (!rc)
         rc = put(out, "irf/ss_b", HDB_F64, 3, d3, r->ss_b, "1", "input vector b of K_ij "
                  "(unit 2-norm), zero-padded", NULL, err);
@@ -176,11 +192,15 @@ static int put_state_space(const irf_result *r, hdb_set *out, hk_error *err)
     if (!rc)
         rc = put(out, "irf/ss_error", HDB_F64, 2, d2, r->ss_err, "1", "relative RMS error "
                  "of c e^{a t} b against K_ij over irf/time (0: negligible entry)", NULL, err);
+    if (!rc)
+        rc = put(out, "irf/ss_step", HDB_F64, 2, d2, r->ss_step, "s", "step of the K_ij "
+                 "samples in the Hankel matrix the poles come from (a multiple of dt; 0: "
+                 "negligible entry)", NULL, err);
     return rc;
 }
 
-int irf_records(const irf_result *r, const irf_input *in, const irf_options *opt,
-                hdb_set *out, hk_error *err)
+int irf_records(irf_result *r, const irf_input *in, const irf_options *opt, hdb_set *out,
+                hk_error *err)
 {
     int rc = put_kernels(r, in, opt, out, err);
     if (!rc)

@@ -1,255 +1,259 @@
-/* statespace.c -- a state-space realisation of each K_ij (Kung 1978: SVD of
- * the Hankel matrix of the Markov parameters h_k = D K(k D), k >= 1, on a
- * grid D = a multiple of dt), converted to continuous time by the bilinear
- * (Tustin) map, so that
- *   x' = a x + b u,  y = c x,  c e^{a t} b ~ K_ij(t)
- * replaces the convolution.  The order is the smallest whose impulse
- * response fits K_ij within the tolerance (relative RMS over the time grid)
- * and is stable; b is scaled to unit 2-norm, so c carries K's units. */
+/* statespace.c -- a state-space model of each K_ij,
+ *   x' = a x + b u,  y = c x,  c e^{a t} b ~ K_ij(t),
+ * to replace the convolution.
+ *
+ * Poles: Kung's realisation (1978) on the samples g_k = K(k D), k >= 0, of
+ * a step D = stride dt chosen so that the 2r - 1 samples of the r x r
+ * Hankel matrix H_pq = g_{p+q} span twice the entry's memory length (K is
+ * decimated when dt is fine).  With H = U S V^T truncated to order n, the
+ * observability factor O = U_n S_n^{1/2} gives the discrete state matrix
+ * A_d = pinv(O without its last row) (O without its first row), whose
+ * eigenvalues mu map to continuous time by the matrix logarithm,
+ * lambda = ln(mu) / D (exact at the samples; the bilinear map would warp
+ * the frequencies at a coarse D).  An order with a real mu <= 0 (no real
+ * logarithm) is skipped; unstable poles (|mu| >= 1) are reflected inside.
+ *
+ * Residues: the model is kept in real modal form (ssmodal.h), so c is the
+ * linear least-squares fit of K_ij over the time grid.  When that misses
+ * the tolerance (by less than REFINE_WITHIN), the poles are refined
+ * (variable projection) on at most REFINE_POINTS samples, and c fitted
+ * again.  The order is the smallest whose
+ * relative RMS error over irf/time meets the tolerance, else the best; b
+ * is then scaled to unit 2-norm (c the other way), so c carries K's
+ * units. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "irf_internal.h"
+#include "ssmodal.h"
 
 /* Rows (= columns) of the Hankel matrix. */
 #define HANKEL_SIZE 60
-
-/* E = expm(A h) for an n x n matrix, by scaling and squaring of the Taylor
- * series (the norm is at most 1/2 after scaling, 20 terms). */
-static void expm(const double *a, size_t n, double h, double *e, double *w1, double *w2)
-{
-    double norm = 0;
-    for (size_t j = 0; j < n; j++) {
-        double s = 0;
-        for (size_t i = 0; i < n; i++)
-            s += fabs(a[i * n + j]) * h;
-        norm = fmax(norm, s);
-    }
-    int sq = norm > 0.5 ? (int)ceil(log2(norm / 0.5)) : 0;
-    double f = h / ldexp(1.0, sq);
-    /* e = I + X + X^2/2! + ..., term in w1 */
-    for (size_t i = 0; i < n * n; i++) {
-        e[i] = (i % (n + 1) == 0) ? 1 : 0;
-        w1[i] = e[i];
-    }
-    for (int k = 1; k <= 20; k++) {
-        for (size_t i = 0; i < n; i++)
-            for (size_t j = 0; j < n; j++) {
-                double s = 0;
-                for (size_t l = 0; l < n; l++)
-                    s += w1[i * n + l] * a[l * n + j];
-                w2[i * n + j] = s * f / k;
-            }
-        memcpy(w1, w2, n * n * sizeof *w1);
-        for (size_t i = 0; i < n * n; i++)
-            e[i] += w1[i];
-    }
-    for (int q = 0; q < sq; q++) {
-        for (size_t i = 0; i < n; i++)
-            for (size_t j = 0; j < n; j++) {
-                double s = 0;
-                for (size_t l = 0; l < n; l++)
-                    s += e[i * n + l] * e[l * n + j];
-                w2[i * n + j] = s;
-            }
-        memcpy(e, w2, n * n * sizeof *e);
-    }
-}
+/* Discrete poles with |mu| below this are not trusted; an unstable one
+ * reflected inside decays at least at this rate times 1/D. */
+#define MU_MIN 1e-6
+#define MIN_DECAY 1e-4
+/* The residues are fitted on at most this many points of the time grid,
+ * the poles refined on at most REFINE_POINTS decimated samples in at most
+ * REFINE_ITER steps. */
+#define LS_MAX_POINTS 4000
+#define REFINE_POINTS 150
+#define REFINE_ITER 50
+/* Refinement gains less than a factor of 2 in practice (tanker, BuoyA5):
+ * it is not tried on a fit this many times the tolerance away. */
+#define REFINE_WITHIN 2.0
 
 typedef struct fit_work {
-    size_t r;                 /* Hankel size */
-    double *u, *sv, *vt;      /* SVD of the Hankel matrix */
-    double *o, *od, *ad, *ip, *ac, *bc, *cc, *e, *w1, *w2, *x, *x2, *wr, *wi;
-    lapack_int *piv;
+    size_t r, nmax;
+    double *h, *sv, *u, *superb;   /* Hankel matrix and its SVD */
+    double *o, *od, *ad;           /* observability factor, shifted, A_d */
+    double *wr, *wi;               /* eigenvalues of A_d */
+    double *coef;                  /* [nmax] residues */
+    ss_poles poles;                /* [nmax] */
+    ss_modal_work m;
 } fit_work;
 
 static void work_free(fit_work *w)
 {
-    free(w->u);
-    free(w->sv);
-    free(w->vt);
-    free(w->o);
-    free(w->od);
-    free(w->ad);
-    free(w->ip);
-    free(w->ac);
-    free(w->bc);
-    free(w->cc);
-    free(w->e);
-    free(w->w1);
-    free(w->w2);
-    free(w->x);
-    free(w->x2);
-    free(w->wr);
-    free(w->wi);
-    free(w->piv);
+    double **arr[] = {&w->h,  &w->sv, &w->u,  &w->superb,    &w->o,        &w->od,
+                      &w->ad, &w->wr, &w->wi, &w->coef,      &w->poles.re, &w->poles.im};
+    for (size_t i = 0; i < sizeof arr / sizeof *arr; i++) {
+        free(*arr[i]);
+        *arr[i] = NULL;
+    }
+    free(w->poles.pair);
+    w->poles.pair = NULL;
+    ss_modal_free(&w->m);
 }
 
-static int work_alloc(fit_work *w, size_t r, size_t nmax)
+static int work_alloc(fit_work *w, size_t r, size_t nmax, size_t np)
 {
     memset(w, 0, sizeof *w);
     w->r = r;
-    size_t nn = nmax * nmax;
-    w->u = malloc(r * r * sizeof(double));
+    w->nmax = nmax;
+    w->h = malloc(r * r * sizeof(double));
     w->sv = malloc(r * sizeof(double));
-    w->vt = malloc(r * r * sizeof(double));
+    w->u = malloc(r * r * sizeof(double));
+    w->superb = malloc(r * sizeof(double));
     w->o = malloc(r * nmax * sizeof(double));
     w->od = malloc(r * nmax * sizeof(double));
-    w->ad = malloc(nn * sizeof(double));
-    w->ip = malloc(nn * sizeof(double));
-    w->ac = malloc(nn * sizeof(double));
-    w->bc = malloc(nmax * sizeof(double));
-    w->cc = malloc(nmax * sizeof(double));
-    w->e = malloc(nn * sizeof(double));
-    w->w1 = malloc(nn * sizeof(double));
-    w->w2 = malloc(nn * sizeof(double));
-    w->x = malloc(nmax * sizeof(double));
-    w->x2 = malloc(nmax * sizeof(double));
+    w->ad = malloc(r * nmax * sizeof(double));
     w->wr = malloc(nmax * sizeof(double));
     w->wi = malloc(nmax * sizeof(double));
-    w->piv = malloc(nmax * sizeof(lapack_int));
-    return w->u && w->sv && w->vt && w->o && w->od && w->ad && w->ip && w->ac && w->bc &&
-           w->cc && w->e && w->w1 && w->w2 && w->x && w->x2 && w->wr && w->wi && w->piv;
+    w->coef = malloc(nmax * sizeof(double));
+    w->poles.re = malloc(nmax * sizeof(double));
+    w->poles.im = malloc(nmax * sizeof(double));
+    w->poles.pair = malloc(nmax);
+    int ok = ss_modal_alloc(&w->m, nmax, np);
+    return ok && w->h && w->sv && w->u && w->superb && w->o && w->od && w->ad && w->wr &&
+           w->wi && w->coef && w->poles.re && w->poles.im && w->poles.pair;
 }
 
-/* Continuous (ac, bc, cc) of order n from the SVD in w; 0 on success, 1
- * when a step is singular or the result unstable. */
-static int realise(fit_work *w, size_t n, double step)
-{
-    size_t r = w->r;
-    for (size_t i = 0; i < r; i++)
-        for (size_t k = 0; k < n; k++)
-            w->o[i * n + k] = w->u[i * r + k] * sqrt(w->sv[k]);
-    /* ad = pinv(o[0:r-1]) o[1:r], by least squares */
-    double *up = w->od;   /* r-1 x n copy, overwritten by dgels */
-    memcpy(up, w->o, (r - 1) * n * sizeof *up);
-    double *rhs = malloc(r * n * sizeof *rhs);
-    if (!rhs)
-        return 1;
-    memcpy(rhs, w->o + n, (r - 1) * n * sizeof *rhs);
-    lapack_int info = LAPACKE_dgels(LAPACK_ROW_MAJOR, 'N', (lapack_int)(r - 1), (lapack_int)n,
-                                    (lapack_int)n, up, (lapack_int)n, rhs, (lapack_int)n);
-    if (info == 0)
-        memcpy(w->ad, rhs, n * n * sizeof *w->ad);
-    free(rhs);
-    if (info != 0)
-        return 1;
-    /* Tustin: ac = (2/D)(I + ad)^-1 (ad - I), bc = (4/D)(I + ad)^-1 bd,
-     * cc = cd (I + ad)^-1 */
-    for (size_t i = 0; i < n * n; i++)
-        w->ip[i] = w->ad[i] + (i % (n + 1) == 0);
-    if (LAPACKE_dgetrf(LAPACK_ROW_MAJOR, (lapack_int)n, (lapack_int)n, w->ip, (lapack_int)n,
-                       w->piv) != 0)
-        return 1;
-    for (size_t i = 0; i < n * n; i++)
-        w->ac[i] = (w->ad[i] - (i % (n + 1) == 0)) * 2 / step;
-    for (size_t k = 0; k < n; k++)
-        w->bc[k] = 4 / step * sqrt(w->sv[k]) * w->vt[k * r];   /* bd = (S^1/2 V^T)[:, 0] */
-    if (LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)n, (lapack_int)n, w->ip,
-                       (lapack_int)n, w->piv, w->ac, (lapack_int)n) != 0 ||
-        LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'N', (lapack_int)n, 1, w->ip, (lapack_int)n, w->piv,
-                       w->bc, 1) != 0)
-        return 1;
-    /* cc = cd (I + ad)^-1: solve (I + ad)^T cc^T = cd^T */
-    for (size_t k = 0; k < n; k++)
-        w->cc[k] = w->o[k];
-    if (LAPACKE_dgetrs(LAPACK_ROW_MAJOR, 'T', (lapack_int)n, 1, w->ip, (lapack_int)n, w->piv,
-                       w->cc, 1) != 0)
-        return 1;
-    memcpy(w->e, w->ac, n * n * sizeof *w->e);
-    if (LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, w->e, (lapack_int)n, w->wr,
-                      w->wi, NULL, 1, NULL, 1) != 0)
-        return 1;
-    for (size_t k = 0; k < n; k++)
-        if (!(w->wr[k] < 0))
-            return 1;
-    return 0;
-}
-
-/* Relative RMS error of c e^{a t} b against K on the time grid. */
-static double fit_error(fit_work *w, size_t n, const irf_result *r, size_t e)
-{
-    expm(w->ac, n, r->dt, w->e, w->w1, w->w2);
-    memcpy(w->x, w->bc, n * sizeof *w->x);
-    double num = 0, den = 0;
-    for (size_t j = 0; j < r->nt; j++) {
-        double y = 0;
-        for (size_t k = 0; k < n; k++)
-            y += w->cc[k] * w->x[k];
-        double kv = r->K[j * r->mm + e];
-        num += (y - kv) * (y - kv);
-        den += kv * kv;
-        for (size_t i = 0; i < n; i++) {
-            double s = 0;
-            for (size_t k = 0; k < n; k++)
-                s += w->e[i * n + k] * w->x[k];
-            w->x2[i] = s;
-        }
-        memcpy(w->x, w->x2, n * sizeof *w->x);
-    }
-    return den > 0 && isfinite(num) ? sqrt(num / den) : INFINITY;
-}
-
-/* Hankel matrix of h_k = D K(k D) over the first 2r - 1 steps of D =
- * stride dt, then its SVD into w. */
+/* Hankel matrix of g_k = K(k stride dt), k = 0 .. 2r - 2 (0 past the
+ * grid), and its singular values and left vectors into w. */
 static int hankel_svd(fit_work *w, const irf_result *r, size_t e, size_t stride)
 {
     size_t n = w->r;
-    double *h = malloc(n * n * sizeof *h), *sup = malloc(n * sizeof *sup);
-    if (!h || !sup) {
-        free(h);
-        free(sup);
-        return 1;
-    }
-    double step = (double)stride * r->dt;
-    for (size_t i = 0; i < n; i++)
-        for (size_t j = 0; j < n; j++) {
-            size_t idx = (i + j + 1) * stride;
-            h[i * n + j] = idx < r->nt ? step * r->K[idx * r->mm + e] : 0;
+    for (size_t p = 0; p < n; p++)
+        for (size_t q = 0; q < n; q++) {
+            size_t idx = (p + q) * stride;
+            w->h[p * n + q] = idx < r->nt ? r->K[idx * r->mm + e] : 0;
         }
-    lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'S', (lapack_int)n, (lapack_int)n,
-                                     h, (lapack_int)n, w->sv, w->u, (lapack_int)n, w->vt,
-                                     (lapack_int)n, sup);
-    free(h);
-    free(sup);
+    lapack_int info = LAPACKE_dgesvd(LAPACK_ROW_MAJOR, 'S', 'N', (lapack_int)n, (lapack_int)n,
+                                     w->h, (lapack_int)n, w->sv, w->u, (lapack_int)n, NULL, 1,
+                                     w->superb);
     return info != 0;
 }
 
-/* Fits entry e; writes order, matrices (padded to nmax) and error. */
-static void fit_entry(fit_work *w, irf_result *r, size_t e, double tol, size_t nmax)
+/* Eigenvalues of Kung's A_d of order n into wr, wi; 0 on success. */
+static int discrete_poles(fit_work *w, size_t n)
 {
-    size_t nn = nmax * nmax;
+    size_t r = w->r;
+    for (size_t p = 0; p < r; p++)
+        for (size_t k = 0; k < n; k++)
+            w->o[p * n + k] = w->u[p * r + k] * sqrt(w->sv[k]);
+    /* A_d = pinv(o[0 .. r-2]) o[1 .. r-1], by least squares */
+    memcpy(w->od, w->o, (r - 1) * n * sizeof *w->od);
+    memcpy(w->ad, w->o + n, (r - 1) * n * sizeof *w->ad);
+    if (LAPACKE_dgels(LAPACK_ROW_MAJOR, 'N', (lapack_int)(r - 1), (lapack_int)n, (lapack_int)n,
+                      w->od, (lapack_int)n, w->ad, (lapack_int)n) != 0)
+        return 1;
+    return LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'N', (lapack_int)n, w->ad, (lapack_int)n, w->wr,
+                         w->wi, NULL, 1, NULL, 1) != 0;
+}
+
+/* Continuous poles lambda = ln(mu) / step (pairs as dgeev returns them:
+ * imaginary part > 0 first), unstable ones reflected; 0 on success, 1
+ * when a pole has no real logarithm or is not usable. */
+static int continuous_poles(fit_work *w, size_t n, double step)
+{
+    ss_poles *p = &w->poles;
+    p->n = n;
+    for (size_t k = 0; k < n; k++) {
+        double mr = w->wr[k], mi = w->wi[k], mod = hypot(mr, mi);
+        if (!isfinite(mod))
+            return 1;
+        /* mu <= 0 or tiny has no (useful) real logarithm: start from a real
+         * pole of the same decay per step (at least MU_MIN) */
+        double s = log(fmax(mod, MU_MIN)) / step;
+        if (s > -MIN_DECAY / step)
+            s = -fmax(fabs(s), MIN_DECAY / step);   /* reflect into the stable half */
+        p->re[k] = s;
+        p->im[k] = mi != 0 ? atan2(mi, mr) / step : 0;
+        p->pair[k] = mi > 0 && k + 1 < n;
+    }
+    return 0;
+}
+
+/* Writes the modal (a, b, c) of order n for entry e into r, b of unit
+ * 2-norm. */
+static void store_model(const fit_work *w, irf_result *r, size_t e)
+{
+    const ss_poles *p = &w->poles;
+    size_t n = p->n, nmax = r->ss_nmax, nn = nmax * nmax;
+    double *a = r->ss_a + e * nn, *b = r->ss_b + e * nmax, *c = r->ss_c + e * nmax;
+    memset(a, 0, nn * sizeof *a);
+    memset(b, 0, nmax * sizeof *b);
+    memset(c, 0, nmax * sizeof *c);
+    size_t blocks = 0;
+    for (size_t k = 0; k < n; k++, blocks++) {
+        a[k * nmax + k] = p->re[k];
+        b[k] = 1;
+        c[k] = w->coef[k];
+        if (p->pair[k]) {
+            a[(k + 1) * nmax + k + 1] = p->re[k];
+            a[k * nmax + k + 1] = p->im[k];
+            a[(k + 1) * nmax + k] = -p->im[k];
+            c[k + 1] = w->coef[k + 1];
+            k++;
+        }
+    }
+    double beta = sqrt((double)blocks);
+    for (size_t k = 0; k < n; k++) {
+        b[k] /= beta;
+        c[k] *= beta;
+    }
+}
+
+/* Hankel step for entry e: a multiple of dt such that the 2r - 1 samples
+ * span twice its memory length (at least 10 dt, at most the grid). */
+static size_t hankel_stride(const irf_result *r, size_t e, size_t hs)
+{
     double window = fmin(r->t[r->nt - 1], fmax(2 * r->memory[e], 10 * r->dt));
-    size_t stride = (size_t)ceil(window / r->dt / (double)(2 * w->r - 1));
-    if (stride < 1)
-        stride = 1;
+    double s = ceil(window / r->dt / (double)(2 * hs - 1));
+    return s > 1 ? (size_t)s : 1;
+}
+
+/* Every stride-th sample of K_e, at most max of them spread over the grid
+ * (the stride grown as needed). */
+static ss_samples samples_of(const irf_result *r, size_t e, size_t stride, size_t max)
+{
+    size_t need = (r->nt + max - 1) / max;
+    if (stride < need)
+        stride = need;
+    ss_samples y = {(r->nt - 1) / stride + 1, stride * r->mm, (double)stride * r->dt,
+                    r->K + e};
+    return y;
+}
+
+/* Relative RMS error over the whole grid of the model in w. */
+static double model_error(fit_work *w, const irf_result *r, size_t e, double norm2)
+{
+    ss_samples all = {r->nt, r->mm, r->dt, r->K + e};
+    double ss = ss_model_misfit(&w->m, &w->poles, w->coef, &all);
+    return norm2 > 0 && isfinite(ss) ? sqrt(ss / norm2) : INFINITY;
+}
+
+/* Kung's poles of order n into w and their least-squares residues; the
+ * relative RMS error (INFINITY when the order is not usable). */
+static double kung_model(fit_work *w, const irf_result *r, size_t e, size_t n, size_t stride,
+                         double norm2)
+{
+    ss_samples ls = samples_of(r, e, 1, LS_MAX_POINTS);
+    if (!(w->sv[n - 1] > 0) || discrete_poles(w, n) ||
+        continuous_poles(w, n, (double)stride * r->dt) ||
+        !isfinite(ss_fit_residues(&w->m, &w->poles, &ls, w->coef)))
+        return INFINITY;
+    return model_error(w, r, e, norm2);
+}
+
+/* The model of order n in w and its error: Kung's poles, refined when
+ * their plain fit misses tol (and the refinement helps). */
+static double fit_order(fit_work *w, const irf_result *r, size_t e, size_t n, size_t stride,
+                        double tol, double norm2)
+{
+    double err = kung_model(w, r, e, n, stride, norm2);
+    if (err <= tol || !(err < REFINE_WITHIN * tol))
+        return err;
+    ss_samples coarse = samples_of(r, e, 1, REFINE_POINTS);
+    ss_samples ls = samples_of(r, e, 1, LS_MAX_POINTS);
+    ss_refine_poles(&w->m, &w->poles, &coarse, REFINE_ITER);
+    double refined = isfinite(ss_fit_residues(&w->m, &w->poles, &ls, w->coef))
+                         ? model_error(w, r, e, norm2)
+                         : INFINITY;
+    return refined < err ? refined : kung_model(w, r, e, n, stride, norm2);
+}
+
+/* Fits entry e; writes order, matrices (padded to nmax), error, step. */
+static void fit_entry(fit_work *w, irf_result *r, size_t e, double tol)
+{
+    size_t stride = hankel_stride(r, e, w->r);
+    double step = (double)stride * r->dt, best = INFINITY, norm2 = 0;
+    size_t best_n = 0;
+    for (size_t j = 0; j < r->nt; j++)
+        norm2 += r->K[j * r->mm + e] * r->K[j * r->mm + e];
     r->ss_err[e] = INFINITY;
+    r->ss_step[e] = step;
     if (hankel_svd(w, r, e, stride))
         return;
-    double best = INFINITY;
-    size_t best_n = 0;
-    for (size_t n = 1; n <= nmax && n < w->r; n++) {
-        if (!(w->sv[n - 1] > 0) || realise(w, n, (double)stride * r->dt))
-            continue;
-        double err = fit_error(w, n, r, e);
+    for (size_t n = 1; n <= w->nmax && n < w->r; n++) {
+        double err = fit_order(w, r, e, n, stride, tol, norm2);
         if (err < best) {
             best = err;
             best_n = n;
-            double beta = 0;
-            for (size_t k = 0; k < n; k++)
-                beta += w->bc[k] * w->bc[k];
-            beta = sqrt(beta);
-            memset(r->ss_a + e * nn, 0, nn * sizeof *r->ss_a);
-            memset(r->ss_b + e * nmax, 0, nmax * sizeof *r->ss_b);
-            memset(r->ss_c + e * nmax, 0, nmax * sizeof *r->ss_c);
-            for (size_t i = 0; i < n; i++) {
-                for (size_t k = 0; k < n; k++)
-                    r->ss_a[e * nn + i * nmax + k] = w->ac[i * n + k];
-                r->ss_b[e * nmax + i] = w->bc[i] / beta;
-                r->ss_c[e * nmax + i] = w->cc[i] * beta;
-            }
+            store_model(w, r, e);
         }
         if (best <= tol)
             break;
@@ -274,15 +278,17 @@ int irf_state_space(irf_result *r, double tol, int max_order, hk_error *err)
     r->ss_b = calloc(mm * nmax, sizeof *r->ss_b);
     r->ss_c = calloc(mm * nmax, sizeof *r->ss_c);
     r->ss_err = calloc(mm, sizeof *r->ss_err);
+    r->ss_step = calloc(mm, sizeof *r->ss_step);
+    size_t np = r->nt < LS_MAX_POINTS ? r->nt : LS_MAX_POINTS;
     fit_work w;
-    int ok = work_alloc(&w, hs, nmax);
-    if (!ok || !r->ss_order || !r->ss_a || !r->ss_b || !r->ss_c || !r->ss_err) {
+    int ok = work_alloc(&w, hs, nmax, np);
+    if (!ok || !r->ss_order || !r->ss_a || !r->ss_b || !r->ss_c || !r->ss_err || !r->ss_step) {
         work_free(&w);
         return hk_fail(err, HK_ENOMEM, "out of memory for the state-space fit");
     }
     for (size_t e = 0; e < mm; e++)
         if (!r->negligible[e])
-            fit_entry(&w, r, e, tol, nmax);
+            fit_entry(&w, r, e, tol);
     work_free(&w);
     return HK_OK;
 }

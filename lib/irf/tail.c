@@ -126,17 +126,23 @@ int irf_tail_damping(const irf_grid *g, const irf_input *in, int tail, double *b
     return HK_OK;
 }
 
-void irf_tail_added_mass(const irf_grid *g, const irf_input *in, const double *ainf,
-                         const double *k0, double *ax)
+void irf_tail_added_mass(const irf_grid *g, const irf_input *in, double *ax, double *shapes)
 {
     size_t mm = in->mm, nw = in->nw;
     for (size_t e = 0; e < mm; e++) {
-        ax[e] = in->A[e] - ainf[e];
+        ax[e] = in->A[e];
         for (size_t k = 0; k < nw; k++)
-            ax[(k + 1) * mm + e] = in->A[k * mm + e] - ainf[e];
-        for (size_t k = 0; k < g->next; k++) {
-            double r = 1 / g->x[nw + 1 + k];
-            ax[(nw + 1 + k) * mm + e] = -k0[e] * r * r;
-        }
+            ax[(k + 1) * mm + e] = in->A[k * mm + e];
+        for (size_t k = 0; k < g->next; k++)
+            ax[(nw + 1 + k) * mm + e] = 0;
+    }
+    for (size_t k = 0; k <= nw; k++) {
+        shapes[2 * k] = 1;
+        shapes[2 * k + 1] = 0;
+    }
+    for (size_t k = 0; k < g->next; k++) {
+        double r = 1 / g->x[nw + 1 + k];
+        shapes[2 * (nw + 1 + k)] = 0;
+        shapes[2 * (nw + 1 + k) + 1] = -r * r;
     }
 }
