@@ -26,8 +26,10 @@ static const char usage_text[] =
     "      --full            interpolate the full hydro/qtf_diff instead\n"
     "      --omega W         frequencies: a list W,W,... or W1:DW:W2 in rad/s\n"
     "                        (default waves/omega of the input)\n"
-    "      --heading DEG     wave heading (default waves/heading of the input)\n"
-    "      --matrix          always write qtf/diff (default: up to 1000 frequencies)\n"
+    "      --heading DEG     wave heading (default waves/heading of the input);\n"
+    "                        headings equal modulo 360 deg are the same\n"
+    "      --matrix          always write qtf/diff (default: up to 1000 frequencies);\n"
+    "                        at most 10^8 complex values (N x N x modes)\n"
     "      --no-matrix       never write qtf/diff\n"
     "  -o FILE               write to FILE (atomically) instead of stdout\n"
     "  -q, --quiet           no report on stderr\n"
@@ -36,7 +38,10 @@ static const char usage_text[] =
     "\n"
     "Exit status: 0 success, 1 failure, 2 usage error.\n";
 
+/* qtf/diff is written for up to MATRIX_AUTO_MAX frequencies unless --matrix
+ * asks for it; never above MATRIX_MAX complex values (1.6 GB). */
 enum { MATRIX_AUTO_MAX = 1000 };
+#define MATRIX_MAX 1e8
 enum matrix_mode { MATRIX_AUTO, MATRIX_ALWAYS, MATRIX_NEVER };
 
 typedef struct args {
@@ -227,6 +232,12 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     if (a->full && strcmp(a->form_name, "arithmetic") != 0)
         return hk_cli_usage(tool, "--full uses the full QTF; --form applies to Newman's "
                             "approximation only");
+    if (a->matrix == MATRIX_ALWAYS && a->omega &&
+        (double)a->nomega * (double)a->nomega > MATRIX_MAX)
+        return hk_cli_usage(tool, "--matrix: %zu frequencies (--omega) make %.3g complex "
+                            "values per mode, more than the limit of %.0e; use fewer "
+                            "frequencies or drop --matrix", a->nomega,
+                            (double)a->nomega * (double)a->nomega, MATRIX_MAX);
     return -1;
 }
 
@@ -414,9 +425,31 @@ static int alloc_array(double **p, size_t count, hk_error *err)
     return *p ? HK_OK : hk_fail(err, HK_ENOMEM, "out of memory for %zu values", count);
 }
 
-static int want_matrix(const args *a, size_t n)
+/* Whether an n x n x nm matrix stays under MATRIX_MAX complex values. */
+static int matrix_fits(size_t n, size_t nm)
 {
-    return a->matrix == MATRIX_ALWAYS || (a->matrix == MATRIX_AUTO && n <= MATRIX_AUTO_MAX);
+    return (double)n * (double)n * (double)nm <= MATRIX_MAX;
+}
+
+static int want_matrix(const args *a, size_t n, size_t nm)
+{
+    return a->matrix == MATRIX_ALWAYS ||
+           (a->matrix == MATRIX_AUTO && n <= MATRIX_AUTO_MAX && matrix_fits(n, nm));
+}
+
+/* The force statistics: O(n^2); with --full they need the matrix. */
+static int want_stats(const args *a, const waves_in *w, size_t nm)
+{
+    return w->amplitude && w->n <= MATRIX_AUTO_MAX && (!a->full || matrix_fits(w->n, nm));
+}
+
+static int check_matrix(const args *a, size_t n, size_t nm, hk_error *err)
+{
+    if (a->matrix != MATRIX_ALWAYS || matrix_fits(n, nm))
+        return HK_OK;
+    return hk_fail(err, HK_EINVAL, "--matrix: %zu frequencies x %zu x %zu modes are %.3g "
+                   "complex values, more than the limit of %.0e; use fewer frequencies or "
+                   "drop --matrix", n, n, nm, (double)n * (double)n * (double)nm, MATRIX_MAX);
 }
 
 static int diagonal(const hdb_set *set, const args *a, const waves_in *w, result *r,
@@ -431,12 +464,14 @@ static int diagonal(const hdb_set *set, const args *a, const waves_in *w, result
         int rc = qtf_table(set, &t, err);
         r->nm = t.nm;
         r->source = t.name;
+        if (!rc && a->full)
+            rc = check_matrix(a, w->n, t.nm, err);
         if (!rc)
             rc = alloc_array(&r->diag, w->n * t.nm, err);
         if (!rc)
             rc = hk_qtf_interp_diagonal(&t, w->heading, w->n, w->omega, r->diag, err);
         /* the full matrix is needed to write it and for the statistics */
-        int need = want_matrix(a, w->n) || (w->amplitude && w->n <= MATRIX_AUTO_MAX);
+        int need = want_matrix(a, w->n, t.nm) || want_stats(a, w, t.nm);
         if (!rc && a->full && need)
             rc = alloc_array(&r->matrix, 2 * w->n * w->n * t.nm, err);
         if (!rc && r->matrix)
@@ -459,12 +494,14 @@ static int compute(const hdb_set *set, const args *a, const waves_in *w, result 
 {
     memset(r, 0, sizeof *r);
     int rc = diagonal(set, a, w, r, err);
-    if (!rc && !a->full && want_matrix(a, w->n)) {
+    if (!rc && !a->full)
+        rc = check_matrix(a, w->n, r->nm, err);
+    if (!rc && !a->full && want_matrix(a, w->n, r->nm)) {
         rc = alloc_array(&r->matrix, 2 * w->n * w->n * r->nm, err);
         if (!rc)
             hk_newman_matrix(a->form, w->n, r->nm, r->diag, r->matrix);
     }
-    if (rc || !w->amplitude || w->n > MATRIX_AUTO_MAX)
+    if (rc || !want_stats(a, w, r->nm))
         return rc;
     rc = alloc_array(&r->mean, r->nm, err);
     if (!rc)
@@ -558,7 +595,7 @@ static int put_records(hdb_set *set, const args *a, const waves_in *w, const res
         if (!rc)
             rc = set_list(rec, "slow_drift_std", r->std, r->nm, err);
     }
-    if (!rc && r->matrix && want_matrix(a, w->n))
+    if (!rc && r->matrix && want_matrix(a, w->n, r->nm))
         rc = new_record(set, "qtf/diff", HDB_C128, 3, d3, r->matrix,
                         a->full ? "difference-frequency QTF interpolated from hydro/qtf_diff"
                                 : "difference-frequency QTF by Newman's approximation",
@@ -578,7 +615,7 @@ static void report(const hk_tool *tool, const args *a, const waves_in *w, const 
             a->full ? "full QTF, bilinear interpolation"
                     : a->form == HK_QTF_ARITHMETIC ? "Newman, arithmetic mean"
                                                    : "Newman, Standing (sign-split geometric mean)");
-    if (!want_matrix(a, w->n))
+    if (!want_matrix(a, w->n, r->nm))
         fprintf(stderr, "%s: qtf/diff not written (%zu frequencies; --matrix writes it)\n",
                 tool->name, w->n);
     if (!r->mean)
@@ -605,6 +642,8 @@ static int execute(const hk_tool *tool, const args *a, hk_error *err)
         rc = get_waves(set, a, &w, err);
     if (!rc)
         rc = compute(set, a, &w, &r, err);
+    if (rc && rc != HK_ENOMEM && set)   /* a data error: name the input */
+        hk_fail_prefix(err, rc, "%s", label);
     if (!rc)
         rc = put_records(set, a, &w, &r, err);
     if (!rc)

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "hdb.h"
@@ -16,10 +17,12 @@
 
 static const char usage_text[] =
     "Usage: spec-bin --spectrum jonswap|pm|issc|tma|FILE --hs M --tp S --bins N\n"
-    "                --range W1:W2 [options] [IN.hdb] > OUT.hdb\n"
+    "                --range W1:W2 [options] [--new | IN.hdb | -] > OUT.hdb\n"
     "Cut a wave spectrum into N components (frequency, amplitude, random phase,\n"
-    "heading) and write them as waves/ records (share/doc/waves.md).  With IN,\n"
-    "its records pass through unchanged (waves/ records are replaced).\n"
+    "heading) and write them as waves/ records (share/doc/waves.md).  The input\n"
+    "stream is IN, or stdin for '-' or no IN; its records pass through unchanged\n"
+    "(waves/ records are replaced, qtf/ records derived from them dropped).\n"
+    "--new writes a new stream instead; so does no IN when stdin is a terminal.\n"
     "\n"
     "Spectrum:\n"
     "      --spectrum S      jonswap, pm (Bretschneider), issc, tma, or a FILE of\n"
@@ -38,11 +41,14 @@ static const char usage_text[] =
     "      --equal-energy    bins of equal energy instead of equal width\n"
     "      --jitter          frequency drawn uniformly inside each bin\n"
     "      --random-amplitude  Rayleigh amplitudes (else sqrt(2 S dw))\n"
-    "      --heading DEG     direction of travel in degrees (default 0)\n"
+    "      --heading DEG     direction of travel in degrees (default 0), stored\n"
+    "                        normalised to [0, 360)\n"
     "      --spreading S     cos-2s spreading with exponent S (short-crested)\n"
-    "      --directions N    directions with --spreading (default 11)\n"
+    "      --directions N    directions with --spreading (default 11); bins times\n"
+    "                        directions is at most 10000000 components\n"
     "      --seed N          generator seed, 0..2^64-1 (default 1)\n"
-    "Output:\n"
+    "Input and output:\n"
+    "      --new             write a new stream; read no input\n"
     "  -o FILE               write to FILE (atomically) instead of stdout\n"
     "  -q, --quiet           no report on stderr\n"
     "      --help            this help\n"
@@ -52,7 +58,7 @@ static const char usage_text[] =
 
 typedef struct args {
     const char *in, *out, *spectrum_file;
-    int quiet;
+    int quiet, new_stream;
     double depth, g;   /* NAN: take from IN */
     int have_bins, have_range, have_directions;
     hk_spectrum sp;
@@ -122,14 +128,21 @@ static int count(const hk_tool *tool, const char *name, const char *v, uint64_t 
     return 0;
 }
 
+/* A count of bins or directions: 1..HK_WAVES_MAX_COMPONENTS. */
 static int small_count(const hk_tool *tool, const char *name, const char *v, size_t *out)
 {
-    uint64_t x = 0;
-    int rc = count(tool, name, v, &x);
-    if (rc)
-        return rc;
-    if (x < 1 || x > 100000000)
-        return hk_cli_usage(tool, "%s: '%s' must be between 1 and 100000000", name, v);
+    char *end;
+    unsigned long long x = 0;
+    if (!v)
+        return hk_cli_usage(tool, "%s needs an integer in 1..%d", name,
+                            HK_WAVES_MAX_COMPONENTS);
+    errno = 0;
+    if (*v >= '0' && *v <= '9')
+        x = strtoull(v, &end, 10);
+    if (!(*v >= '0' && *v <= '9') || *end || errno == ERANGE || x < 1 ||
+        x > HK_WAVES_MAX_COMPONENTS)
+        return hk_cli_usage(tool, "%s: '%s' is not an integer in 1..%d", name, v,
+                            HK_WAVES_MAX_COMPONENTS);
     *out = (size_t)x;
     return 0;
 }
@@ -162,6 +175,8 @@ static int parse_flag(const char *s, args *a)
         a->bins.mode = HK_BINS_EQUAL_ENERGY;
     else if (strcmp(s, "--random-amplitude") == 0)
         a->bins.random_amplitude = 1;
+    else if (strcmp(s, "--new") == 0)
+        a->new_stream = 1;
     else
         return 0;
     return 1;
@@ -201,8 +216,11 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->have_range = 1;
         return pair(tool, "--range", VALUE("--range"), &a->bins.w1, &a->bins.w2);
     }
-    if (is_opt(s, "--heading"))
-        return number(tool, "--heading", VALUE("--heading"), &a->bins.heading);
+    if (is_opt(s, "--heading")) {
+        int rc = number(tool, "--heading", VALUE("--heading"), &a->bins.heading);
+        a->bins.heading = hk_heading_normalise(a->bins.heading);
+        return rc;
+    }
     if (is_opt(s, "--spreading"))
         return positive(tool, "--spreading", VALUE("--spreading"), &a->bins.spreading, 0);
     if (is_opt(s, "--directions")) {
@@ -215,12 +233,34 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
     return hk_cli_usage(tool, "unknown option '%s'", s);
 }
 
-/* Checks that need all options; usage errors (exit 2). */
+/* A --spectrum that is not a name must be a readable file: a typo of a name
+ * is reported as such, before any option is judged against a table. */
+static int check_table_file(const hk_tool *tool, const char *path)
+{
+    if (strcmp(path, "-") == 0)
+        return -1;
+    FILE *fp = fopen(path, "rb");
+    if (!fp) {
+        hk_cli_error(tool, "--spectrum '%s' is neither a spectrum name (jonswap, pm, issc, "
+                     "tma) nor a readable file (%s: %s)", path, path, strerror(errno));
+        return HK_EXIT_FAILURE;
+    }
+    fclose(fp);
+    return -1;
+}
+
+/* Checks that need all options; usage errors (exit 2), or 1 for a
+ * --spectrum FILE that cannot be opened. */
 static int check_args(const hk_tool *tool, args *a)
 {
     int table = a->sp.kind == HK_SPECTRUM_TABLE;
     if (a->sp.kind == 0)
         return hk_cli_usage(tool, "--spectrum is required");
+    if (table) {
+        int rc = check_table_file(tool, a->spectrum_file);
+        if (rc >= 0)
+            return rc;
+    }
     if (!a->have_bins)
         return hk_cli_usage(tool, "--bins is required");
     if (!a->have_range)
@@ -239,10 +279,31 @@ static int check_args(const hk_tool *tool, args *a)
     if (!table && a->sp.tp == 0 && a->sp.t1 == 0)
         return hk_cli_usage(tool, "--tp is required with --spectrum %s",
                             hk_spectrum_name(a->sp.kind));
+    if (!(a->sp.gamma >= 1.0))
+        return hk_cli_usage(tool, "--gamma: %g is below 1 (no peak enhancement is 1)",
+                            a->sp.gamma);
+    if (!(a->sp.sigma_a > 0) || !(a->sp.sigma_b > 0))
+        return hk_cli_usage(tool, "--sigma %g:%g: both widths must be positive",
+                            a->sp.sigma_a, a->sp.sigma_b);
     if (a->have_directions && a->bins.spreading == 0)
         return hk_cli_usage(tool, "--directions needs --spreading S");
     if (a->bins.spreading > 0 && !a->have_directions)
         a->bins.ndirections = 11;
+    if (a->bins.nbins > HK_WAVES_MAX_COMPONENTS / a->bins.ndirections)
+        return hk_cli_usage(tool, "--bins %zu times --directions %zu is %.4g components; at "
+                            "most %d", a->bins.nbins, a->bins.ndirections,
+                            (double)a->bins.nbins * (double)a->bins.ndirections,
+                            HK_WAVES_MAX_COMPONENTS);
+    if (a->new_stream && a->in)
+        return hk_cli_usage(tool, "--new writes a new stream: give it or an input '%s', "
+                            "not both", a->in);
+    /* no IN: stdin, unless --new or stdin is a terminal (nothing is piped in) */
+    if (!a->in && !a->new_stream && !isatty(STDIN_FILENO))
+        a->in = "-";
+    if (a->in && strcmp(a->in, "-") == 0 && a->spectrum_file &&
+        strcmp(a->spectrum_file, "-") == 0)
+        return hk_cli_usage(tool, "--spectrum - reads the table from stdin, which holds the "
+                            "input stream: give IN or --new");
     return -1;
 }
 
@@ -289,7 +350,7 @@ typedef struct run {
     const char *in_label;
     uint64_t nhistory;
     double env_depth, env_g;   /* NAN when IN has none */
-    size_t replaced;
+    size_t replaced, dropped;
 } run;
 
 static int env_scalar(const hdb_record *rec, double *v, hk_error *err)
@@ -297,16 +358,27 @@ static int env_scalar(const hdb_record *rec, double *v, hk_error *err)
     if (rec->type != HDB_F64 || rec->ndims != 0)
         return hk_fail(err, HK_EINVAL, "record '%s': expected a f64 scalar", rec->name);
     *v = *(const double *)rec->data;
+    /* a bad value is an error, never a reason to fall back on a default */
+    if (rec->name[4] == 'g' && (!(*v > 0) || isinf(*v)))
+        return hk_fail(err, HK_EINVAL, "record '%s': g must be a positive number, not %g",
+                       rec->name, *v);
+    if (rec->name[4] == 'd' && !(*v > 0))
+        return hk_fail(err, HK_EINVAL, "record '%s': the water depth must be a positive "
+                       "number or inf, not %g", rec->name, *v);
     return HK_OK;
 }
 
 /* env/depth and env/g are read (and re-written as read); the rest is copied
- * byte for byte.  Old waves/ records are dropped: this run replaces them. */
+ * byte for byte.  Old waves/ records are dropped: this run replaces them;
+ * so are qtf/ records, which qtf-newman derived from the old waves. */
 static int pass_record(run *r, const hdb_record *info, hk_error *err)
 {
     const char *name = info->name;
-    if (strncmp(name, "waves/", 6) == 0) {
-        r->replaced++;
+    if (strncmp(name, "waves/", 6) == 0 || strncmp(name, "qtf/", 4) == 0) {
+        if (name[0] == 'w')
+            r->replaced++;
+        else
+            r->dropped++;
         return hdb_reader_skip(r->rd, err);
     }
     if (hdb_is_history(name))
@@ -480,7 +552,8 @@ static int put_components(run *r, const args *a, const hk_components *c, hk_erro
 
 /* ---- report ------------------------------------------------------------ */
 
-static void report(const hk_tool *tool, const args *a, const hk_components *c, size_t replaced)
+static void report(const hk_tool *tool, const args *a, const hk_components *c, size_t replaced,
+                   size_t dropped)
 {
     const hk_spectrum *sp = &a->sp;
     fprintf(stderr, "%s: %s spectrum, Hs %.4g m", tool->name, hk_spectrum_name(sp->kind), sp->hs);
@@ -505,6 +578,9 @@ static void report(const hk_tool *tool, const args *a, const hk_components *c, s
                 c->repetition_period);
     if (replaced)
         fprintf(stderr, "%s: replaced %zu waves/ records of the input\n", tool->name, replaced);
+    if (dropped)
+        fprintf(stderr, "%s: dropped %zu qtf/ records of the input: they belong to the old "
+                "waves (run qtf-newman again)\n", tool->name, dropped);
 }
 
 /* Reads the table, applies the environment, prepares the spectrum. */
@@ -576,7 +652,7 @@ static int execute(const hk_tool *tool, args *a, hk_error *err)
     else
         hk_output_abort(&r.out);
     if (!rc && !a->quiet)
-        report(tool, a, &c, r.replaced);
+        report(tool, a, &c, r.replaced, r.dropped);
     hk_components_free(&c);
     hk_spectrum_free(&a->sp);
     return rc;

@@ -15,6 +15,18 @@ void hk_binning_init(hk_binning *b)
     b->seed = 1;
 }
 
+double hk_heading_normalise(double deg)
+{
+    if (!isfinite(deg))
+        return deg;
+    double h = fmod(deg, 360.0);
+    if (h < 0)
+        h += 360.0;
+    if (h >= 360.0)   /* a tiny negative heading rounds to 360 */
+        h = 0.0;
+    return h + 0.0;   /* -0 becomes +0 */
+}
+
 void hk_components_free(hk_components *c)
 {
     if (!c)
@@ -71,9 +83,9 @@ static int check_binning(const hk_binning *b, hk_error *err)
     if (b->spreading == 0 && b->ndirections != 1)
         return hk_fail(err, HK_EINVAL, "--directions %zu needs --spreading S (long-crested "
                        "seas have one direction)", b->ndirections);
-    if (b->ndirections < 1 || b->nbins > SIZE_MAX / 8 / b->ndirections)
-        return hk_fail(err, HK_EINVAL, "--bins %zu times --directions %zu is out of range",
-                       b->nbins, b->ndirections);
+    if (b->ndirections < 1 || b->nbins > HK_WAVES_MAX_COMPONENTS / b->ndirections)
+        return hk_fail(err, HK_EINVAL, "--bins %zu times --directions %zu is more than %d "
+                       "wave components", b->nbins, b->ndirections, HK_WAVES_MAX_COMPONENTS);
     return HK_OK;
 }
 
@@ -230,7 +242,7 @@ int hk_components_make(const hk_spectrum *sp, const hk_binning *b, hk_components
                 a *= sqrt(-log(1.0 - hk_rng_uniform(&rng)));
             out->omega[m] = w;
             out->amplitude[m] = a;
-            out->heading[m] = b->heading + offset[d];
+            out->heading[m] = hk_heading_normalise(b->heading + offset[d]);
             sum += 0.5 * a * a;
         }
     }

@@ -8,54 +8,82 @@
 
 static const char *or_default(const char *s, const char *d) { return s ? s : d; }
 
+/* what and whats: the singular and plural of the axis's quantity. */
 static int check_axis(const double *x, size_t n, const char *name, const char *what,
-                      int need_two, hk_error *err)
+                      const char *whats, int need_two, hk_error *err)
 {
     if (n < 1 || (need_two && n < 2))
-        return hk_fail(err, HK_EINVAL, "record '%s': %zu %s%s; interpolation needs at least two",
-                       name, n, what, n == 1 ? "" : "s");
+        return hk_fail(err, HK_EINVAL, "record '%s': %zu %s; interpolation needs at least two",
+                       name, n, n == 1 ? what : whats);
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(x[i]))
             return hk_fail(err, HK_EINVAL, "record '%s': %s %zu is not finite", name, what, i);
         if (i > 0 && !(x[i] > x[i - 1]))
-            return hk_fail(err, HK_EINVAL, "record '%s': %ss not ascending (%g after %g at "
-                           "index %zu)", name, what, x[i], x[i - 1], i);
+            return hk_fail(err, HK_EINVAL, "record '%s': %s not ascending (%g after %g at "
+                           "index %zu)", name, whats, x[i], x[i - 1], i);
     }
     return HK_OK;
 }
 
-static int check_finite(const double *v, size_t count, const char *name, hk_error *err)
+/* The first non-finite value of a drift table data[nb][nw][nm], named by its
+ * heading, frequency and mode (1-based). */
+static int check_drift_finite(const hk_drift_table *t, hk_error *err)
 {
-    for (size_t i = 0; i < count; i++)
-        if (!isfinite(v[i]))
-            return hk_fail(err, HK_EINVAL, "record '%s': value %zu is not finite (%g)", name,
-                           i, v[i]);
+    for (size_t b = 0; b < t->nb; b++)
+        for (size_t w = 0; w < t->nw; w++)
+            for (size_t k = 0; k < t->nm; k++) {
+                double v = t->data[(b * t->nw + w) * t->nm + k];
+                if (!isfinite(v))
+                    return hk_fail(err, HK_EINVAL, "record '%s': the value at heading %g deg, "
+                                   "frequency %g rad/s, mode %zu is not finite (%g)", t->name,
+                                   t->heading[b], t->omega[w], k + 1, v);
+            }
+    return HK_OK;
+}
+
+/* The same for a QTF table data[nh][nq][nq][nm] (re, im). */
+static int check_qtf_finite(const hk_qtf_table *t, hk_error *err)
+{
+    size_t nq = t->nq, nm = t->nm;
+    for (size_t h = 0; h < t->nh; h++)
+        for (size_t i = 0; i < nq; i++)
+            for (size_t j = 0; j < nq; j++)
+                for (size_t k = 0; k < nm; k++) {
+                    const double *e = t->data + 2 * (((h * nq + i) * nq + j) * nm + k);
+                    if (!isfinite(e[0]) || !isfinite(e[1]))
+                        return hk_fail(err, HK_EINVAL, "record '%s': the value at heading %g "
+                                       "deg, frequencies (%g, %g) rad/s, mode %zu is not "
+                                       "finite (%g%+gi)", t->name, t->heading[h], t->omega[i],
+                                       t->omega[j], k + 1, e[0], e[1]);
+                }
     return HK_OK;
 }
 
 int hk_drift_table_check(const hk_drift_table *t, hk_error *err)
 {
-    int rc = check_axis(t->omega, t->nw, or_default(t->omega_name, t->name), "frequency", 1, err);
+    int rc = check_axis(t->omega, t->nw, or_default(t->omega_name, t->name), "frequency",
+                        "frequencies", 1, err);
     if (!rc)
-        rc = check_axis(t->heading, t->nb, or_default(t->heading_name, t->name), "heading", 0,
-                        err);
+        rc = check_axis(t->heading, t->nb, or_default(t->heading_name, t->name), "heading",
+                        "headings", 0, err);
     if (!rc && t->nm < 1)
         rc = hk_fail(err, HK_EINVAL, "record '%s': no modes", t->name);
     if (!rc)
-        rc = check_finite(t->data, t->nb * t->nw * t->nm, t->name, err);
+        rc = check_drift_finite(t, err);
     return rc;
 }
 
 int hk_qtf_table_check(const hk_qtf_table *t, hk_error *err)
 {
-    int rc = check_axis(t->omega, t->nq, or_default(t->omega_name, t->name), "frequency", 1, err);
+    int rc = check_axis(t->omega, t->nq, or_default(t->omega_name, t->name), "frequency",
+                        "frequencies", 1, err);
     if (!rc)
-        rc = check_axis(t->heading, t->nh, or_default(t->heading_name, t->name), "heading", 0,
-                        err);
+        rc = check_axis(t->heading, t->nh, or_default(t->heading_name, t->name), "heading",
+                        "headings", 0, err);
     if (!rc && t->nm < 1)
         rc = hk_fail(err, HK_EINVAL, "record '%s': no modes", t->name);
     if (!rc)
-        rc = check_finite(t->data, 2 * t->nh * t->nq * t->nq * t->nm, t->name, err);
+        rc = check_qtf_finite(t, err);
     return rc;
 }
 
@@ -84,13 +112,15 @@ static int bracket(const double *axis, size_t n, double x, size_t *i, double *t)
     return 0;
 }
 
-/* A heading on the axis, tried as given and shifted by one turn either way. */
+/* A heading on the axis, tried as given, then normalised to [0, 360) and
+ * shifted by one turn either way: headings are equal modulo 360 deg. */
 static int heading_bracket(const double *axis, size_t n, double heading, const char *name,
                            size_t *i, double *t, hk_error *err)
 {
-    const double shifts[3] = {0.0, -360.0, 360.0};
-    for (int k = 0; k < 3; k++)
-        if (bracket(axis, n, heading + shifts[k], i, t) == 0)
+    double h = hk_heading_normalise(heading);
+    const double tries[4] = {heading, h, h - 360.0, h + 360.0};
+    for (int k = 0; isfinite(heading) && k < 4; k++)
+        if (bracket(axis, n, tries[k], i, t) == 0)
             return HK_OK;
     if (n == 1)
         return hk_fail(err, HK_EINVAL, "record '%s': heading %g deg is not in the data, which "

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
 
 #include "waves.h"
 #include "waves_internal.h"
@@ -47,9 +48,13 @@ static int parse_line(char *line, const char *label, long lineno, double *w, dou
         p = end;
     }
     p += strspn(p, " \t\r\n,;");
-    if (*p)
+    if (*p) {
+        size_t len = strlen(p);
+        while (len > 0 && strchr(" \t\r\n", p[len - 1]))
+            p[--len] = 0;
         return hk_fail(err, HK_EINVAL, "%s:%ld: expected two numbers, found more: '%s'",
                        label, lineno, p);
+    }
     *w = v[0];
     *s = v[1];
     return HK_OK;
@@ -81,10 +86,15 @@ int hk_spectrum_read_table(hk_spectrum *sp, FILE *fp, const char *label, hk_erro
     size_t len = 0, cap = 0;
     long lineno = 0;
     int rc = HK_OK;
+    ssize_t got;
     hk_spectrum_free(sp);
     sp->kind = HK_SPECTRUM_TABLE;
-    while (!rc && getline(&line, &len, fp) >= 0) {
+    while (!rc && (errno = 0, got = getline(&line, &len, fp)) >= 0) {
         lineno++;
+        if (memchr(line, 0, (size_t)got)) {
+            rc = hk_fail(err, HK_EINVAL, "%s:%ld: a NUL byte: not a text table", label, lineno);
+            break;
+        }
         if (blank(line))
             continue;
         double w = 0.0, s = 0.0;
@@ -95,10 +105,14 @@ int hk_spectrum_read_table(hk_spectrum *sp, FILE *fp, const char *label, hk_erro
             rc = push_point(sp, &cap, w, s, err);
     }
     if (!rc && ferror(fp))
-        rc = hk_fail(err, HK_EIO, "%s: read error", label);
+        rc = hk_fail(err, HK_EIO, "%s: read error: %s", label,
+                     strerror(errno ? errno : EIO));
     if (!rc && sp->n < 2)
         rc = hk_fail(err, HK_EINVAL, "%s: %zu data line%s; a spectrum table needs at least 2",
                      label, sp->n, sp->n == 1 ? "" : "s");
+    if (!rc && !(hk_table_integral(sp, 0.0, INFINITY) > 0))
+        rc = hk_fail(err, HK_EINVAL, "%s: the spectrum table holds no energy (its integral "
+                     "is 0)", label);
     free(line);
     if (rc)
         hk_spectrum_free(sp);

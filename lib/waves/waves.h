@@ -32,6 +32,14 @@ extern "C" {
 
 #define HK_G_STANDARD 9.80665   /* m/s^2, when env/g is not given */
 
+/* The most wave components (bins times directions) hk_components_make()
+ * draws: 10^7 components take 320 MB. */
+#define HK_WAVES_MAX_COMPONENTS 10000000
+
+/* A heading in degrees brought to [0, 360) (equal modulo 360; -0 gives 0).
+ * A non-finite heading is returned as it is. */
+double hk_heading_normalise(double deg);
+
 /* ---- random numbers ---------------------------------------------------- */
 
 /* xoshiro256** 1.0 (Blackman & Vigna 2018), state filled from one 64-bit
@@ -80,8 +88,9 @@ void hk_spectrum_init(hk_spectrum *sp, hk_spectrum_kind kind);
 void hk_spectrum_free(hk_spectrum *sp);
 
 /* Reads a table: two numbers per line, w [rad/s] and S [m^2 s/rad]; '#'
- * starts a comment; blank lines are skipped.  Errors name label:line.  The
- * kind becomes HK_SPECTRUM_TABLE. */
+ * starts a comment; blank lines are skipped.  Errors name label:line (a NUL
+ * byte is one) or label (a read error with its errno text, fewer than two
+ * points, a table without energy).  The kind becomes HK_SPECTRUM_TABLE. */
 int hk_spectrum_read_table(hk_spectrum *sp, FILE *fp, const char *label,
                            hk_error *err);
 
@@ -186,13 +195,14 @@ typedef struct hk_qtf_table {
     const double *heading, *omega, *data;
 } hk_qtf_table;
 
-/* Checks a table: at least two frequencies, ascending axes, finite data. */
+/* Checks a table: at least two frequencies, ascending axes, finite data (a
+ * non-finite value is named by its heading, frequency and 1-based mode). */
 int hk_drift_table_check(const hk_drift_table *t, hk_error *err);
 int hk_qtf_table_check(const hk_qtf_table *t, hk_error *err);
 
 /* Linear interpolation in frequency and heading: out[n][nm] at omega[n].
  * A heading or frequency outside the data is an error (a heading is also
- * tried shifted by +-360 deg). */
+ * tried normalised to [0, 360) and shifted from there by +-360 deg). */
 int hk_drift_interp(const hk_drift_table *t, double heading, size_t n,
                     const double *omega, double *out, hk_error *err);
 

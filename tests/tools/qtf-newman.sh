@@ -72,7 +72,8 @@ bad() {   # bad CODE PATTERN INPUT ARGS...
     "$QTF" "$@" -o bad.hdb "$in" 2>bad.err
     rc=$?
     [ $rc -eq "$code" ] || fail "$*: exit $rc, expected $code"
-    grep -q "^qtf-newman: .*$pat" bad.err || fail "$*: message: $(cat bad.err)"
+    case $pat in ^*) re=$pat ;; *) re="^qtf-newman: .*$pat" ;; esac
+    grep -q "$re" bad.err || fail "$*: message: $(cat bad.err)"
     [ -e bad.hdb ] && fail "$*: output file left behind"
 }
 bad 1 "record 'hydro/drift': heading 200 deg is outside the data range 0..180 deg" \
@@ -93,5 +94,24 @@ printf '0.3 0\n0.6 1\n0.9 0\n' > tab.txt
 bad 1 "waves/heading': the components travel in different directions" spread.hdb
 bad 1 "no such file\|No such file" /nonexistent.hdb --heading 180 --omega 0.5
 
+# data errors name the input: the file, or stdin
+bad 1 "^qtf-newman: waves.hdb: record 'hydro/drift': heading 190 deg is outside the data range 0..180 deg" \
+    waves.hdb --heading 190
+"$QTF" -q --heading 190 < waves.hdb > /dev/null 2>stdin.err
+grep -q "^qtf-newman: stdin: record 'hydro/drift': heading 190 deg is outside" stdin.err ||
+    fail "stdin label: $(cat stdin.err)"
+bad 1 "^qtf-newman: tanker.hdb: no frequencies" tanker.hdb
+# headings equal modulo 360 are the same
+"$QTF" -q --omega "$w5" --heading 540 tanker.hdb > h540.hdb || fail "--heading 540"
+cmp -s <("$HDB" cat g.hdb qtf/diagonal | head -1) <("$HDB" cat h540.hdb qtf/diagonal) ||
+    fail "--heading 540 is not 180"
+# a matrix above 10^8 complex values is refused before it is allocated
+bad 2 "--matrix: 900001 frequencies (--omega) make 8.1e+11 complex values per mode" \
+    tanker.hdb --omega 0.3:1e-6:1.2 --matrix --heading 180
+bad 1 "--matrix: 9001 frequencies x 9001 x 6 modes are 4.86e+08 complex values" \
+    tanker.hdb --omega 0.3:1e-4:1.2 --matrix --heading 180
+"$QTF" -q --omega 0.3:1e-4:1.2 --heading 180 tanker.hdb | "$HDB" ls - | grep -q '^qtf/diff' &&
+    fail "qtf/diff written by default for 9001 frequencies"
+"$QTF" --help | grep -q 'at most 10^8 complex values' || fail "--help: matrix limit"
 [ $fails -eq 0 ] && echo "qtf-newman.sh: all passed"
 exit $((fails > 0))

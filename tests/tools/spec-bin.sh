@@ -4,12 +4,13 @@
 # pass-through, the tabulated spectrum, and every kind of bad input.
 set -u
 mkdir -p "$WORK" && cd "$WORK" || exit 1
+exec < /dev/null   # no IN reads stdin: a run that forgets --new fails here
 rm -f ./*.hdb ./*.err ./*.txt
 fails=0
 fail() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
 ref=(--spectrum jonswap --hs 2.6 --tp 10 --bins 15 --range 0.425:1.125 --heading 180)
 
-"$SPECBIN" "${ref[@]}" --seed 7 -o a.hdb 2>a.err || fail "reference run: $(cat a.err)"
+"$SPECBIN" --new "${ref[@]}" --seed 7 -o a.hdb 2>a.err || fail "reference run: $(cat a.err)"
 "$HDB" ls a.hdb > ls.txt
 for r in "waves/omega +f64 +\[15\] +rad/s" "waves/amplitude +f64 +\[15\] +m" \
          "waves/phase +f64 +\[15\] +rad" "waves/heading +f64 +\[15\] +deg" \
@@ -29,10 +30,10 @@ sum=$("$HDB" cat a.hdb waves/amplitude | awk '{ s += $1 * $1 / 2 } END { printf 
 [ "$sum" = "0.3897700483" ] || fail "sum a^2/2 = $sum"
 
 # same seed, same bytes; another seed, other phases
-SOURCE_DATE_EPOCH=0 "$SPECBIN" -q "${ref[@]}" --seed 7 > b.hdb
-SOURCE_DATE_EPOCH=0 "$SPECBIN" -q "${ref[@]}" --seed 7 > c.hdb
+SOURCE_DATE_EPOCH=0 "$SPECBIN" --new -q "${ref[@]}" --seed 7 > b.hdb
+SOURCE_DATE_EPOCH=0 "$SPECBIN" --new -q "${ref[@]}" --seed 7 > c.hdb
 cmp -s b.hdb c.hdb || fail "same seed gives different output"
-"$SPECBIN" -q "${ref[@]}" --seed 8 > d.hdb
+"$SPECBIN" --new -q "${ref[@]}" --seed 8 > d.hdb
 cmp -s <("$HDB" cat a.hdb waves/phase) <("$HDB" cat d.hdb waves/phase) && fail "seed 8 = seed 7"
 cmp -s <("$HDB" cat a.hdb waves/amplitude) <("$HDB" cat d.hdb waves/amplitude) ||
     fail "seed changed the amplitudes"
@@ -57,22 +58,22 @@ print(repr(2 * math.pi * ((r >> 11) * 2.0 ** -53)))')
 fi
 
 # jitter, equal energy, spreading, random amplitudes
-"$SPECBIN" "${ref[@]}" --jitter -o j.hdb 2>j.err || fail "jitter: $(cat j.err)"
+"$SPECBIN" --new "${ref[@]}" --jitter -o j.hdb 2>j.err || fail "jitter: $(cat j.err)"
 grep -q 'no repetition period' j.err || fail "jitter: repetition reported"
 "$HDB" ls -l j.hdb | grep -q 'repetition_period: none' || fail "jitter: attribute"
-"$SPECBIN" -q "${ref[@]}" --equal-energy -o e.hdb || fail "equal energy"
+"$SPECBIN" --new -q "${ref[@]}" --equal-energy -o e.hdb || fail "equal energy"
 "$HDB" cat e.hdb waves/amplitude | sort -u | wc -l | grep -q '^ *1$' || fail "equal energy: amplitudes differ"
-"$SPECBIN" -q "${ref[@]}" --spreading 4 --directions 5 -o s.hdb || fail "spreading"
+"$SPECBIN" --new -q "${ref[@]}" --spreading 4 --directions 5 -o s.hdb || fail "spreading"
 "$HDB" ls s.hdb | grep -Eq 'waves/heading +f64 +\[75\]' || fail "spreading: 15 x 5 components"
 "$HDB" cat s.hdb waves/heading | head -5 | tr '\n' ' ' | grep -q '^36 108 180 252 324 $' ||
     fail "spreading: headings $("$HDB" cat s.hdb waves/heading | head -5 | tr '\n' ' ')"
-"$SPECBIN" -q "${ref[@]}" --random-amplitude -o r.hdb || fail "random amplitude"
+"$SPECBIN" --new -q "${ref[@]}" --random-amplitude -o r.hdb || fail "random amplitude"
 cmp -s <("$HDB" cat a.hdb waves/amplitude) <("$HDB" cat r.hdb waves/amplitude) &&
     fail "random amplitude: amplitudes unchanged"
 for s in pm issc; do
-    "$SPECBIN" -q --spectrum $s --hs 2 --tp 9 --bins 10 --range 0.3:1.5 -o $s.hdb || fail "$s"
+    "$SPECBIN" --new -q --spectrum $s --hs 2 --tp 9 --bins 10 --range 0.3:1.5 -o $s.hdb || fail "$s"
 done
-"$SPECBIN" -q --spectrum issc --hs 2 --t1 7 --bins 10 --range 0.3:1.5 -o t1.hdb || fail "issc --t1"
+"$SPECBIN" --new -q --spectrum issc --hs 2 --t1 7 --bins 10 --range 0.3:1.5 -o t1.hdb || fail "issc --t1"
 "$HDB" ls -l t1.hdb | grep -q 'tp: 9.0700' || fail "issc: Tp from T1 = 0.7718 Tp"
 
 # pass-through: the input's records are copied byte for byte, TMA takes env/depth
@@ -86,9 +87,108 @@ cmp -s <(head -c $n in.hdb) <(head -c $n p.hdb) || fail "pass-through is not byt
 grep -q 'replaced 6 waves/ records' p2.err || fail "re-run does not replace waves/"
 [ "$("$HDB" ls p2.hdb | grep -c '^waves/omega ')" = 1 ] || fail "duplicate waves/omega"
 
+# no IN and '-' read stdin: a pipe passes through, and an upstream failure
+# (a truncated or empty stream) is a failure here, not a fresh stream
+"$SPECBIN" -q "${ref[@]}" < in.hdb > si.hdb || fail "stdin as IN"
+cmp -s <(head -c $n in.hdb) <(head -c $n si.hdb) || fail "stdin: not passed through"
+"$HDB" ls si.hdb | grep -q '^hydro/added_mass ' || fail "stdin: hydro records dropped"
+cat in.hdb | "$SPECBIN" -q "${ref[@]}" - > sd.hdb &&
+    cmp -s <(head -c $n si.hdb) <(head -c $n sd.hdb) &&
+    cmp -s <("$HDB" cat si.hdb waves/phase) <("$HDB" cat sd.hdb waves/phase) ||
+    fail "'-' differs from no IN"
+head -c 5000 in.hdb | "$SPECBIN" -q "${ref[@]}" > st.hdb 2>st.err
+[ $? -eq 1 ] || fail "a truncated stdin is not a failure"
+grep -q '^spec-bin: stdin: .*truncated' st.err || fail "truncated stdin: $(cat st.err)"
+"$SPECBIN" -q "${ref[@]}" > se.hdb 2>se.err   # stdin is /dev/null: empty
+[ $? -eq 1 ] || fail "an empty stdin is not a failure"
+grep -q '^spec-bin: stdin: empty input' se.err || fail "empty stdin: $(cat se.err)"
+# a failing qtf-newman upstream (no waves/omega): spec-bin fails too
+"$WAMIT2DB" -q "$DATA/wamit/mss-tanker/tanker" | "$QTF" -q 2>/dev/null |
+    "$SPECBIN" -q "${ref[@]}" > chain.hdb 2>chain.err && fail "chain after a failure: exit 0"
+"$SPECBIN" "${ref[@]}" --new in.hdb > /dev/null 2>nn.err
+[ $? -eq 2 ] || fail "--new with IN is not a usage error"
+"$SPECBIN" --help | grep -q -- '--new' || fail "--help does not show --new"
+
+# qtf/ records of the old waves are dropped (and said so)
+"$QTF" -q p.hdb > pq.hdb || fail "qtf-newman on p.hdb"
+"$SPECBIN" "${ref[@]}" --seed 9 pq.hdb > pq2.hdb 2>pq2.err || fail "re-run on qtf/: $(cat pq2.err)"
+"$HDB" ls pq2.hdb | grep -q '^qtf/' && fail "stale qtf/ records kept"
+grep -q 'dropped 3 qtf/ records' pq2.err || fail "no report of dropped qtf/: $(cat pq2.err)"
+[ -n "$("$SPECBIN" -q "${ref[@]}" pq.hdb 2>&1 > /dev/null)" ] && fail "-q: report printed"
+
+# env/g and env/depth of IN: a bad value is an error naming the file and record
+setenv() {   # setenv IN OUT NAME VALUE: the f64 scalar NAME set to VALUE (XXH64 redone)
+    python3 - "$@" <<'EOF'
+import struct, sys
+M = (1 << 64) - 1
+P1, P2, P3, P4, P5 = (0x9E3779B185EBCA87, 0xC2B2AE3D27D4EB4F, 0x165667B19E3779F9,
+                      0x85EBCA77C2B2AE63, 0x27D4EB2F165667C5)
+rotl = lambda x, r: ((x << r) | (x >> (64 - r))) & M
+def rnd(acc, lane): return (rotl((acc + lane * P2) & M, 31) * P1) & M
+def merge(acc, v): return ((acc ^ rnd(0, v)) * P1 + P4) & M
+def xxh64(b):
+    n, i = len(b), 0
+    if n >= 32:
+        v = [(P1 + P2) & M, P2, 0, (-P1) & M]
+        while i + 32 <= n:
+            for k in range(4):
+                v[k] = rnd(v[k], struct.unpack_from('<Q', b, i + 8 * k)[0])
+            i += 32
+        h = (rotl(v[0], 1) + rotl(v[1], 7) + rotl(v[2], 12) + rotl(v[3], 18)) & M
+        for k in range(4):
+            h = merge(h, v[k])
+    else:
+        h = P5
+    h = (h + n) & M
+    while i + 8 <= n:
+        h = ((rotl(h ^ rnd(0, struct.unpack_from('<Q', b, i)[0]), 27) * P1) + P4) & M
+        i += 8
+    if i + 4 <= n:
+        h = ((rotl(h ^ (struct.unpack_from('<I', b, i)[0] * P1 & M), 23) * P2) + P3) & M
+        i += 4
+    while i < n:
+        h = (rotl(h ^ (b[i] * P5 & M), 11) * P1) & M
+        i += 1
+    h ^= h >> 33; h = h * P2 & M; h ^= h >> 29; h = h * P3 & M; h ^= h >> 32
+    return h
+src, dst, name, value = sys.argv[1], sys.argv[2], sys.argv[3].encode(), float(sys.argv[4])
+b = bytearray(open(src, 'rb').read())
+i = b.find(b'HREC')
+while i >= 0:
+    d, n = b[i + 5], struct.unpack_from('<H', b, i + 6)[0]
+    h, p = struct.unpack_from('<IQ', b, i + 12)
+    if bytes(b[i + 24 + 8 * d:i + 24 + 8 * d + n]) == name:
+        pay = i + h + 8
+        struct.pack_into('<d', b, pay, value)
+        struct.pack_into('<Q', b, pay + p, xxh64(bytes(b[i:i + h]) + bytes(b[pay:pay + p])))
+        open(dst, 'wb').write(b)
+        sys.exit(0)
+    i = b.find(b'HREC', i + h + 8 + p + 8)
+sys.exit(1)
+EOF
+}
+if command -v python3 > /dev/null; then
+    setenv in.hdb same.hdb env/depth 22.68 && cmp -s in.hdb same.hdb || fail "setenv is not exact"
+    for case in "env/g nan g must be a positive number, not nan" \
+                "env/g -9.8 g must be a positive number, not -9.8" \
+                "env/g inf g must be a positive number, not inf" \
+                "env/depth nan the water depth must be a positive number or inf, not nan" \
+                "env/depth 0 the water depth must be a positive number or inf, not 0"; do
+        set -- $case
+        rec=$1 val=$2
+        shift 2
+        setenv in.hdb env.hdb "$rec" "$val" || fail "setenv $rec"
+        "$SPECBIN" -q "${ref[@]}" env.hdb > /dev/null 2>env.err
+        [ $? -eq 1 ] || fail "$rec = $val: not a failure"
+        grep -qF "spec-bin: env.hdb: record '$rec': $*" env.err || fail "$rec = $val: $(cat env.err)"
+    done
+    setenv in.hdb env.hdb env/depth inf && "$SPECBIN" -q "${ref[@]/jonswap/tma}" env.hdb \
+        > /dev/null 2>env.err || fail "tma with env/depth inf: $(cat env.err)"
+fi
+
 # a tabulated spectrum
 printf '# w [rad/s]  S [m^2 s/rad]\n0.3 0\n0.6 1  # peak\n0.9 0\n' > tab.txt
-"$SPECBIN" --spectrum tab.txt --bins 6 --range 0.3:0.9 -o tab.hdb 2>tab.err || fail "table"
+"$SPECBIN" --new --spectrum tab.txt --bins 6 --range 0.3:0.9 -o tab.hdb 2>tab.err || fail "table"
 grep -q 'm0 0.3 m^2' tab.err || fail "table m0: $(cat tab.err)"
 
 bad() {   # bad CODE PATTERN ARGS...
@@ -102,29 +202,66 @@ bad() {   # bad CODE PATTERN ARGS...
     [ -e bad.hdb ] && fail "$*: output file left behind"
     ls | grep -q 'bad.hdb.tmp' && fail "$*: temporary file left behind"
 }
-bad 2 "--hs: '0' is not a positive" --spectrum jonswap --hs 0 --tp 10 --bins 5 --range 0.3:1
-bad 2 "--hs: '-1' is not a positive" --spectrum jonswap --hs -1 --tp 10 --bins 5 --range 0.3:1
-bad 2 "--tp: '0' is not a positive" --spectrum jonswap --hs 1 --tp 0 --bins 5 --range 0.3:1
-bad 2 "--range 1:0.3: need 0 <= W1 < W2" --spectrum pm --hs 1 --tp 10 --bins 5 --range 1:0.3
-bad 2 "--range 1:1: need" --spectrum pm --hs 1 --tp 10 --bins 5 --range 1:1
-bad 2 "--bins: '0' must be between 1" --spectrum pm --hs 1 --tp 10 --bins 0 --range 0.3:1
-bad 2 "--bins is required" --spectrum pm --hs 1 --tp 10 --range 0.3:1
-bad 2 "--hs is required" --spectrum pm --tp 10 --bins 4 --range 0.3:1
-bad 2 "unknown option '--bogus'" --bogus
-bad 2 "--directions needs --spreading" "${ref[@]}" --directions 3
-bad 2 "--seed needs a non-negative integer" "${ref[@]}" --seed -3
-bad 2 "--hs: 'nan'" --spectrum pm --hs nan --tp 10 --bins 4 --range 0.3:1
-bad 1 "tma needs the water depth" --spectrum tma --hs 1 --tp 10 --bins 4 --range 0.3:1
-bad 1 "no energy there" --spectrum pm --hs 1 --tp 10 --bins 4 --range 0.01:0.02
+bad 2 "--hs: '0' is not a positive" --new --spectrum jonswap --hs 0 --tp 10 --bins 5 --range 0.3:1
+bad 2 "--hs: '-1' is not a positive" --new --spectrum jonswap --hs -1 --tp 10 --bins 5 --range 0.3:1
+bad 2 "--tp: '0' is not a positive" --new --spectrum jonswap --hs 1 --tp 0 --bins 5 --range 0.3:1
+bad 2 "--range 1:0.3: need 0 <= W1 < W2" --new --spectrum pm --hs 1 --tp 10 --bins 5 --range 1:0.3
+bad 2 "--range 1:1: need" --new --spectrum pm --hs 1 --tp 10 --bins 5 --range 1:1
+bad 2 "--bins: '0' is not an integer in 1..10000000" --new --spectrum pm --hs 1 --tp 10 --bins 0 --range 0.3:1
+bad 2 "--bins is required" --new --spectrum pm --hs 1 --tp 10 --range 0.3:1
+bad 2 "--hs is required" --new --spectrum pm --tp 10 --bins 4 --range 0.3:1
+bad 2 "unknown option '--bogus'" --new --bogus
+bad 2 "--directions needs --spreading" --new "${ref[@]}" --directions 3
+bad 2 "--seed needs a non-negative integer" --new "${ref[@]}" --seed -3
+bad 2 "--hs: 'nan'" --new --spectrum pm --hs nan --tp 10 --bins 4 --range 0.3:1
+bad 1 "tma needs the water depth" --new --spectrum tma --hs 1 --tp 10 --bins 4 --range 0.3:1
+bad 1 "no energy there" --new --spectrum pm --hs 1 --tp 10 --bins 4 --range 0.01:0.02
 printf '0.3 0\n0.2 1\n' > unsorted.txt
-bad 1 "unsorted.txt:2: frequency 0.2 rad/s is not above" --spectrum unsorted.txt --bins 4 --range 0.3:1
+bad 1 "unsorted.txt:2: frequency 0.2 rad/s is not above" --new --spectrum unsorted.txt --bins 4 --range 0.3:1
 printf '0.3 0\n0.4 -1\n' > negative.txt
-bad 1 "negative.txt:2: negative spectral density" --spectrum negative.txt --bins 4 --range 0.3:1
+bad 1 "negative.txt:2: negative spectral density" --new --spectrum negative.txt --bins 4 --range 0.3:1
 printf '0.3 0\n0.4 abc\n' > text.txt
-bad 1 "text.txt:2: expected two numbers" --spectrum text.txt --bins 4 --range 0.3:1
-bad 1 "nothing.txt: No such file" --spectrum nothing.txt --bins 4 --range 0.3:1
+bad 1 "text.txt:2: expected two numbers" --new --spectrum text.txt --bins 4 --range 0.3:1
+bad 1 "nothing.txt: No such file" --new --spectrum nothing.txt --bins 4 --range 0.3:1
 printf 'not an hdb stream at all' > junk.hdb
 bad 1 "junk.hdb" "${ref[@]}" junk.hdb
+# sizes are refused before anything is allocated
+bad 2 "--bins 100000 times --directions 100000 is 1e+10 components; at most 10000000" \
+    --new --spectrum pm --hs 2 --tp 10 --bins 100000 --directions 100000 --spreading 2 --range 0.4:1
+bad 2 "--bins: '-1' is not an integer in 1..10000000" --new --spectrum pm --hs 1 --tp 10 --bins -1 --range 0.3:1
+bad 2 "--bins: '1e12' is not an integer in 1..10000000" --new --spectrum pm --hs 1 --tp 10 --bins 1e12 --range 0.3:1
+bad 2 "--directions: '20000000' is not an integer in 1..10000000" --new "${ref[@]}" --spreading 2 --directions 20000000
+bad 2 "--gamma: 0.5 is below 1" --new "${ref[@]}" --gamma 0.5
+bad 2 "--sigma 0:0.09: both widths must be positive" --new "${ref[@]}" --sigma 0:0.09
+bad 2 "--heading: 'inf' is not a number" --new "${ref[@]}" --heading inf
+bad 2 "--heading: 'nan' is not a number" --new "${ref[@]}" --heading nan
+bad 1 "'jonswapp' is neither a spectrum name (jonswap, pm, issc, tma) nor a readable file" \
+    --new --spectrum jonswapp --hs 2 --tp 10 --bins 5 --range 0.3:1
+bad 1 "'foo' is neither a spectrum name" --new --spectrum foo --hs 2 --tp 10 --bins 5 --range 0.3:1
+mkdir -p adir
+bad 1 "adir: read error: Is a directory" --new --spectrum adir --bins 4 --range 0.3:1
+printf '0.3 0\n0.6 1 3\n0.9 0\n' > more.txt
+bad 1 "more.txt:2: expected two numbers, found more: '3'$" --new --spectrum more.txt --bins 4 --range 0.3:1
+printf '0.3 0\n0.6 0\n' > flat.txt
+bad 1 "flat.txt: the spectrum table holds no energy" --new --spectrum flat.txt --bins 4 --range 0.3:1
+printf '0.3 0\n0.6 1\0002\n0.9 0\n' > nul.txt
+bad 1 "nul.txt:2: a NUL byte" --new --spectrum nul.txt --bins 4 --range 0.3:1
+cat tab.txt | "$SPECBIN" --spectrum - --bins 4 --range 0.3:0.9 > /dev/null 2>dash.err
+[ $? -eq 2 ] || fail "--spectrum - with stdin as the input stream: not a usage error"
+"$SPECBIN" -q --spectrum - --bins 6 --range 0.3:0.9 --new < tab.txt > tab2.hdb ||
+    fail "--spectrum - with --new"
+# headings are stored normalised to [0, 360)
+for h in "-90 270" "450 90" "-360 0" "1e300 $(awk 'BEGIN { printf "%.17g", 0 }')"; do
+    set -- $h
+    "$SPECBIN" -q --new --spectrum pm --hs 2 --tp 10 --bins 3 --range 0.4:1 --heading "$1" > hd.hdb ||
+        fail "--heading $1"
+    got=$("$HDB" cat hd.hdb waves/heading | sort -u)
+    case $1 in 1e300) awk -v g="$got" 'BEGIN { exit !(g >= 0 && g < 360) }' || fail "--heading 1e300: $got" ;;
+               *) [ "$got" = "$2" ] || fail "--heading $1: stored $got, expected $2" ;; esac
+done
+"$SPECBIN" -q --new --spectrum pm --hs 2 --tp 10 --bins 2 --range 0.4:1 --heading 0 \
+    --spreading 2 --directions 3 | "$HDB" cat - waves/heading | sort -un | tr '\n' ' ' |
+    grep -q '^0 120 240 $' || fail "spread headings not in [0, 360)"
 "$SPECBIN" --help | grep -q '^Usage: spec-bin' || fail "--help"
 "$SPECBIN" --version | grep -q '^spec-bin (hydrokit)' || fail "--version"
 

@@ -186,7 +186,32 @@ static void test_table(void)
         CHECK(strstr(err.msg, msg[k]) != NULL);
         fclose(fp);
     }
+    /* the offending text without its newline; a NUL byte; no energy, named */
+    static const char more[] = "0.2 0\n0.3 1 3\r\n0.4 0\n", nul[] = "0.2 0\n0.3 1\0\n0.4 0\n",
+                      flat[] = "0.2 0\n0.3 0\n";
+    fp = fmemopen((void *)more, sizeof more - 1, "r");
+    CHECK(hk_spectrum_read_table(&sp, fp, "s.txt", &err) == HK_EINVAL);
+    CHECK(strcmp(err.msg, "s.txt:2: expected two numbers, found more: '3'") == 0);
+    fclose(fp);
+    fp = fmemopen((void *)nul, sizeof nul - 1, "r");
+    CHECK(hk_spectrum_read_table(&sp, fp, "s.txt", &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "s.txt:2: a NUL byte") != NULL);
+    fclose(fp);
+    fp = fmemopen((void *)flat, sizeof flat - 1, "r");
+    CHECK(hk_spectrum_read_table(&sp, fp, "s.txt", &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "s.txt: the spectrum table holds no energy") != NULL);
+    fclose(fp);
     hk_spectrum_free(&sp);
+}
+
+static void test_headings(void)
+{
+    CHECK(hk_heading_normalise(-90) == 270 && hk_heading_normalise(450) == 90);
+    CHECK(hk_heading_normalise(360) == 0 && hk_heading_normalise(720.5) == 0.5);
+    CHECK(hk_heading_normalise(-1e-20) == 0 && !signbit(hk_heading_normalise(-0.0)));
+    double h = hk_heading_normalise(1e300);
+    CHECK(h >= 0 && h < 360);
+    CHECK(isnan(hk_heading_normalise(NAN)));
 }
 
 static void components(const hk_spectrum *sp, hk_binning *b, hk_components *c)
@@ -303,6 +328,20 @@ static void test_spreading(void)
     CHECK_NEAR(wt[0], wt[10], 1e-12);
     CHECK(off[5] == 0.0 && wt[5] > wt[4]);
     CHECK(hk_spreading_weights(0.0, 11, off, wt, &err) == HK_EINVAL);
+    /* component headings in [0, 360) around heading 0; the count is capped */
+    hk_spectrum sp;
+    make(&sp, HK_SPECTRUM_PM, 2.0, 10.0);
+    hk_binning b;
+    hk_binning_init(&b);
+    b.nbins = 2, b.w1 = 0.4, b.w2 = 1.0, b.spreading = 2, b.ndirections = 3;
+    hk_components c;
+    components(&sp, &b, &c);
+    CHECK(c.n == 6 && c.heading[0] == 240 && c.heading[1] == 0 && c.heading[2] == 120);
+    hk_components_free(&c);
+    b.nbins = HK_WAVES_MAX_COMPONENTS / 3 + 1;
+    CHECK(hk_components_make(&sp, &b, &c, &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "more than 10000000 wave components") != NULL && c.omega == NULL);
+    hk_spectrum_free(&sp);
 }
 
 /* Random components and diagonal values of both signs. */
@@ -404,13 +443,28 @@ static void test_interp(void)
     double far = 0.9;
     CHECK(hk_drift_interp(&t, 0, 1, &far, out, &err) == HK_EINVAL);
     CHECK(strstr(err.msg, "frequency 0.9 rad/s is outside the data range 0.2..0.8") != NULL);
-    data[5] = NAN;
-    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "not finite"));
+    /* equal modulo 360 */
+    double o540[2];
+    CHECK(hk_drift_interp(&t, 540, 1, w, o540, &err) == HK_OK);
+    CHECK(hk_drift_interp(&t, 180, 1, w, out, &err) == HK_OK);
+    CHECK(o540[0] == out[0] && o540[1] == out[1]);
+    CHECK(hk_drift_interp(&t, -315, 1, w, o540, &err) == HK_OK);   /* = 45 */
+    CHECK_NEAR(o540[0], 0.5 * (data[2] + data[(4 + 1) * 2]), 1e-14);
+    CHECK(hk_drift_interp(&t, -90, 1, w, out, &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "heading -90 deg is outside the data range 0..180 deg") != NULL);
+    data[(1 * 4 + 2) * 2 + 1] = NAN;   /* heading 90, frequency 0.6, mode 2 */
+    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL);
+    CHECK(strcmp(err.msg, "record 'hydro/drift': the value at heading 90 deg, frequency "
+                          "0.6 rad/s, mode 2 is not finite (nan)") == 0);
     t.nw = 1;
     CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "at least two"));
+    CHECK(strstr(err.msg, "1 frequency;") != NULL);
+    t.nw = 0;
+    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "0 frequencies;"));
     const double bad[4] = {0.2, 0.6, 0.4, 0.8};
     t.nw = 4, t.omega = bad;
-    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL && strstr(err.msg, "not ascending"));
+    CHECK(hk_drift_table_check(&t, &err) == HK_EINVAL);
+    CHECK(strstr(err.msg, "record 'hydro/omega': frequencies not ascending (0.4 after 0.6") != NULL);
     /* a QTF table: the interpolated matrix is Hermitian, its diagonal real */
     double q[4 * 4 * 2];
     for (int i = 0; i < 4; i++)
@@ -434,6 +488,11 @@ static void test_interp(void)
         }
     }
     CHECK(hk_qtf_interp(&qt, 10, 3, w3, m, &err) == HK_EINVAL && strstr(err.msg, "one heading"));
+    CHECK(hk_qtf_interp(&qt, 360, 3, w3, m, &err) == HK_OK);   /* = 0 */
+    q[2 * (2 * 4 + 1) + 1] = NAN;   /* (w_3, w_2), imaginary part */
+    CHECK(hk_qtf_table_check(&qt, &err) == HK_EINVAL);
+    CHECK(strcmp(err.msg, "record 'hydro/qtf_diff': the value at heading 0 deg, frequencies "
+                          "(0.6, 0.4) rad/s, mode 1 is not finite (15+nani)") == 0);
 }
 
 int main(void)
@@ -442,6 +501,7 @@ int main(void)
     test_spectra();
     test_dispersion();
     test_table();
+    test_headings();
     test_binning();
     test_phases();
     test_jitter();
