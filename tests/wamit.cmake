@@ -6,5 +6,6 @@ endif()
 if(TARGET wamit2db)
   add_test(NAME tools.wamit2db
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/wamit2db.sh
-                   $<TARGET_FILE:wamit2db> ${HK_TEST_DATA})
+                   $<TARGET_FILE:wamit2db> ${HK_TEST_DATA}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/../share/man/man1/wamit2db.1)
 endif()

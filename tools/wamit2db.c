@@ -17,7 +17,7 @@ static const char usage_text[] =
     "dir/tanker.3, ...) or a directory holding one run.\n"
     "\n"
     "Options (they override what the files say):\n"
-    "  -o FILE               write to FILE (atomically) instead of stdout\n"
+    "  -o, --output FILE     write to FILE (atomically) instead of stdout\n"
     "      --ulen L          length scale ULEN in m (else .out, .gdf, 1)\n"
     "      --rho RHO         water density in kg/m^3 (else .out, .frc, 1025)\n"
     "      --g G             gravity in m/s^2 (else .out, .gdf, 9.80665)\n"
@@ -29,6 +29,7 @@ static const char usage_text[] =
     "      --help            this help\n"
     "      --version         the version\n"
     "\n"
+    "Standard input ('-') is not read: a WAMIT run is several files.\n"
     "Exit status: 0 success, 1 failure, 2 usage error.\n";
 
 typedef struct args {
@@ -93,7 +94,9 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
     if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
                                       : value_of(argc, argv, i, "--output");
-        return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
+        return a->out ? 0
+                      : hk_cli_usage(tool, "%s needs a file name",
+                                     strcmp(s, "-o") == 0 ? "-o" : "--output");
     }
     if (is_opt(s, "--ulen"))
         return number_option(tool, "--ulen", value_of(argc, argv, i, "--ulen"), &a->opt.ulen, 0);
@@ -152,6 +155,10 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
                 return rc;
             continue;
         }
+        if (!only_paths && strcmp(s, "-") == 0)
+            return hk_cli_usage(tool, "'-': reading standard input is not supported (a WAMIT "
+                                "run is several files): give the files, their basename or "
+                                "their directory");
         a->paths[a->npaths++] = s;
     }
     if (a->npaths == 0)

@@ -443,6 +443,53 @@ static int move_records(hdb_set *to, hdb_set *from, hk_error *err)
     return rc;
 }
 
+/* ---- every value finite -------------------------------------------------------- */
+
+/* "--rho 1e+308" or "rho 1e+308 of tanker.out" */
+static void scale_words(char *buf, size_t n, const char *name, const char *opt, double v,
+                        const char *src)
+{
+    char num[32];
+    wi_fmt(num, sizeof num, v);
+    if (src && strcmp(src, opt) == 0)
+        snprintf(buf, n, "%s %s", opt, num);
+    else
+        snprintf(buf, n, "%s = %s (%s)", name, num, src ? src : "default");
+}
+
+/* After scaling to SI every number must be finite (the depth may be
+ * infinite): a scale far out of range overflows, and that is named. */
+static int check_finite(const wi_run *run, const wi_scales *sc, hk_error *err)
+{
+    for (size_t k = 0; k < run->set->n; k++) {
+        const hdb_record *rec = run->set->recs[k];
+        if ((rec->type != HDB_F64 && rec->type != HDB_C128) ||
+            strcmp(rec->name, "env/depth") == 0)
+            continue;
+        const double *v = rec->data;
+        size_t n = (size_t)(rec->nbytes / sizeof(double)), at = 0;
+        while (at < n && isfinite(v[at]))
+            at++;
+        if (at == n)
+            continue;
+        /* the scale furthest from its usual size is the likely cause */
+        double off[3] = {fabs(log10(run->rho / 1025.0)), fabs(log10(run->g / 9.80665)),
+                         fabs(log10(run->ulen))};
+        int worst = off[1] > off[0] ? 1 : 0;
+        worst = off[2] > off[worst] ? 2 : worst;
+        char words[3][96];
+        scale_words(words[0], sizeof words[0], "rho", "--rho", run->rho, sc->rho_src);
+        scale_words(words[1], sizeof words[1], "g", "--g", run->g, sc->g_src);
+        scale_words(words[2], sizeof words[2], "ULEN", "--ulen", run->ulen, sc->ulen_src);
+        return hk_fail(err, HK_EINVAL,
+                       "%s: element %zu is %s after scaling to SI units: %s is out of range "
+                       "(scales: %s, %s, %s)",
+                       rec->name, at, isnan(v[at]) ? "not a number" : "infinite",
+                       words[worst], words[0], words[1], words[2]);
+    }
+    return HK_OK;
+}
+
 static int import_run(wi_files *fs, const wamit_options *opt, hdb_set *set, wamit_report *rep,
                       hk_error *err)
 {
@@ -473,6 +520,8 @@ static int import_run(wi_files *fs, const wamit_options *opt, hdb_set *set, wami
         rc = numeric_records(&run, tabs, err);
     if (!rc)
         rc = wi_body_records(&run, &in, err);
+    if (!rc)
+        rc = check_finite(&run, &sc, err);
     if (!rc) {
         check_pot_headings(&run, &in);
         rc = report_record(&run, first, err);

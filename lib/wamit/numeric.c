@@ -258,6 +258,167 @@ static void report_modpha(const wi_run *run, const wi_table *tab)
                          "print precision)", f);
 }
 
+/* ---- completeness: every block lists the same entries ------------------------- */
+
+/* "3, 4, 5" (numbers from 1) of the k < n with on[k] == want, cut short with
+ * "..." when the buffer is full. */
+static void index_list(const unsigned char *on, size_t n, int want, char *buf, size_t size)
+{
+    size_t at = 0;
+    buf[0] = 0;
+    for (size_t k = 0; k < n; k++) {
+        if ((on[k] != 0) != (want != 0))
+            continue;
+        int w = snprintf(buf + at, size - at, "%s%zu", at ? ", " : "", k + 1);
+        if (w < 0 || (size_t)w >= size - at) {
+            if (size >= 4)
+                memcpy(buf + size - 4, "...", 4);
+            return;
+        }
+        at += (size_t)w;
+    }
+}
+
+static void block_label(const wi_run *run, const wi_axis *fax, const wi_axis *hax, size_t b,
+                        size_t w, char *buf, size_t n)
+{
+    char f[64], h[64];
+    wi_freq_label(&run->fc, fax->raw[fax->reversed ? fax->n - 1 - w : w], f, sizeof f);
+    wi_freq_label(NULL, hax->raw[b], h, sizeof h);
+    snprintf(buf, n, "%s at %s", h, f);
+}
+
+/* seen[p * width + e]: the line of entry e of block p, 0 when absent.  The
+ * blocks from..to must all list the same entries, the union of what any
+ * lists.  Returns the block that fails first in the file (*missing: the
+ * entry it lacks), an absent block (*missing = (size_t)-1) when none
+ * does, or (size_t)-1 when all are complete.  any[width] gets the union. */
+static size_t incomplete_block(const long *seen, size_t from, size_t to, size_t width,
+                               unsigned char *any, size_t *missing, long *line)
+{
+    memset(any, 0, width);
+    for (size_t p = from; p < to; p++)
+        for (size_t e = 0; e < width; e++)
+            any[e] |= seen[p * width + e] != 0;
+    size_t bad = (size_t)-1, absent = (size_t)-1;
+    *line = 0;
+    for (size_t p = from; p < to; p++) {
+        long first = 0;
+        size_t miss = (size_t)-1;
+        for (size_t e = 0; e < width; e++) {
+            long l = seen[p * width + e];
+            if (l && (!first || l < first))
+                first = l;
+            if (!l && any[e] && miss == (size_t)-1)
+                miss = e;
+        }
+        if (!first) {
+            if (absent == (size_t)-1)
+                absent = p;
+        } else if (miss != (size_t)-1 && (!*line || first < *line)) {
+            *line = first;
+            bad = p;
+            *missing = miss;
+        }
+    }
+    if (bad != (size_t)-1)
+        return bad;
+    *missing = (size_t)-1;
+    return absent;
+}
+
+/* .2 .3 .3fk .3sc .4 .7 .8 .9: every (heading, frequency) of the grid has a
+ * block and every block the same modes; a mode in no block is zero, and
+ * reported.  seen has width entries a block: the M modes, then (drift) the
+ * body-frame moments -1..-M, of which only -4 -5 -6 occur. */
+static int check_blocks(const wi_run *run, const wi_table *tab, const long *seen, size_t width,
+                        const wi_axis *fax, const wi_axis *hax, const char *record,
+                        hk_error *err)
+{
+    size_t M = run->nmodes, nw = fax->n;
+    unsigned char *any = zalloc(width, 1);
+    if (!any)
+        return hk_fail(err, HK_ENOMEM, "%s: out of memory", tab->file);
+    size_t miss;
+    long line;
+    size_t p = incomplete_block(seen, 0, hax->n * nw, width, any, &miss, &line);
+    int rc = HK_OK;
+    char what[160];
+    if (p != (size_t)-1)
+        block_label(run, fax, hax, p / nw, p % nw, what, sizeof what);
+    if (p != (size_t)-1 && miss != (size_t)-1)
+        rc = wi_fail_at(err, HK_EINVAL, tab->file, line,
+                        "%s: no row for mode %s%zu, which the other (heading, %s) blocks of "
+                        "the file list (a truncated or edited file?)",
+                        what, miss < M ? "" : "-", miss % M + 1,
+                        run->fc.column == 1 ? "period" : "frequency");
+    else if (p != (size_t)-1)
+        rc = wi_fail_at(err, HK_EINVAL, tab->file, tab->nrows ? tab->line[tab->nrows - 1] : 0,
+                        "end of the file: no rows for %s (every heading must be given at "
+                        "every %s)", what, run->fc.column == 1 ? "period" : "frequency");
+    else {
+        size_t none = 0;
+        for (size_t i = 0; i < M; i++)
+            none += !any[i];
+        if (none && none < M) {
+            char list[256];
+            index_list(any, M, 0, list, sizeof list);
+            wamit_report_add(run->rep, "%s: mode%s %s in no row: zero in %s",
+                             wi_basename(tab->file), none == 1 ? "" : "s", list, record);
+        }
+    }
+    free(any);
+    return rc;
+}
+
+/* .1: every finite frequency lists the same (i, j) pairs, and so do the
+ * zero- and infinite-frequency rows among themselves.  seen has nw + 2
+ * slots of M x M: the finite frequencies, then zero and infinite. */
+static int check_pairs(const wi_run *run, const wi_table *tab, const long *seen,
+                       const wi_axis *ax, int has0, int hasinf, hk_error *err)
+{
+    size_t M = run->nmodes, nw = ax->n, MM = M * M;
+    unsigned char *any = zalloc(MM, 1);
+    if (!any)
+        return hk_fail(err, HK_ENOMEM, "%s: out of memory", tab->file);
+    const char *per = run->fc.column == 1 ? "period" : "frequency";
+    size_t miss;
+    long line;
+    int rc = HK_OK;
+    size_t p = incomplete_block(seen, 0, nw, MM, any, &miss, &line);
+    size_t listed = 0;
+    for (size_t e = 0; e < MM; e++)
+        listed += any[e];
+    if (p != (size_t)-1) {
+        char what[64];
+        wi_freq_label(&run->fc, ax->raw[ax->reversed ? nw - 1 - p : p], what, sizeof what);
+        if (miss != (size_t)-1)
+            rc = wi_fail_at(err, HK_EINVAL, tab->file, line,
+                            "%s: no row for (i, j) = (%zu, %zu), which the other %ss list "
+                            "(every %s must list the same pairs; a truncated or edited file?)",
+                            what, miss / M + 1, miss % M + 1, per, per);
+        else
+            rc = wi_fail_at(err, HK_EINVAL, tab->file,
+                            tab->nrows ? tab->line[tab->nrows - 1] : 0,
+                            "end of the file: no rows for %s", what);
+    }
+    if (!rc && has0 && hasinf) {
+        p = incomplete_block(seen, nw, nw + 2, MM, any, &miss, &line);
+        if (p != (size_t)-1 && miss != (size_t)-1)
+            rc = wi_fail_at(err, HK_EINVAL, tab->file, line,
+                            "the %s-frequency rows have no row for (i, j) = (%zu, %zu), which "
+                            "the %s-frequency rows list (a truncated or edited file?)",
+                            p == nw ? "zero" : "infinite", miss / M + 1, miss % M + 1,
+                            p == nw ? "infinite" : "zero");
+    }
+    if (!rc && listed && listed < MM)
+        wamit_report_add(run->rep, "%s: %zu of the %zu (i, j) pairs listed at every %s, the "
+                         "other %zu at none: zero", wi_basename(tab->file), listed, MM, per,
+                         MM - listed);
+    free(any);
+    return rc;
+}
+
 /* ---- .1: added mass and damping ------------------------------------------------- */
 
 typedef struct rad_out {
@@ -348,6 +509,8 @@ static int rad_fill(wi_run *run, const wi_table *tab, const int *cls, wi_axis *a
             }
         }
     }
+    if (!rc)
+        rc = check_pairs(run, tab, seen, ax, o->a0 != NULL, o->ainf != NULL, err);
     free(seen);
     if (!rc && nb_special)
         wamit_report_add(run->rep,
@@ -428,22 +591,6 @@ static const char *exc_desc(wi_kind kind)
     }
 }
 
-/* Every (heading, frequency) must have rows: a hole is an error. */
-static int check_cover(const wi_run *run, const wi_table *tab, const unsigned char *cover,
-                       const wi_axis *fax, const wi_axis *hax, hk_error *err)
-{
-    for (size_t b = 0; b < hax->n; b++)
-        for (size_t w = 0; w < fax->n; w++)
-            if (!cover[b * fax->n + w]) {
-                char f[64], h[64];
-                size_t k = fax->reversed ? fax->n - 1 - w : w;
-                wi_freq_label(&run->fc, fax->raw[k], f, sizeof f);
-                wi_freq_label(NULL, hax->raw[b], h, sizeof h);
-                return wi_fail_at(err, HK_EINVAL, tab->file, 0, "no rows for %s at %s", h, f);
-            }
-    return HK_OK;
-}
-
 static int check_positive(const wi_run *run, const wi_table *tab, size_t col, hk_error *err)
 {
     for (size_t r = 0; r < tab->nrows; r++)
@@ -463,8 +610,7 @@ static int exc_fill(wi_run *run, wi_kind kind, const wi_table *tab, wi_axis *fax
 {
     size_t M = run->nmodes, nw = fax->n, nb = hax->n;
     long *seen = zalloc(nb * nw * M, sizeof *seen);
-    unsigned char *cover = zalloc(nb * nw, 1);
-    int rc = !seen || !cover ? hk_fail(err, HK_ENOMEM, "%s: out of memory", tab->file) : HK_OK;
+    int rc = !seen ? hk_fail(err, HK_ENOMEM, "%s: out of memory", tab->file) : HK_OK;
     double *X = rec->data;
     double flip = run->conjugate ? -1.0 : 1.0;
     for (size_t r = 0; !rc && r < tab->nrows; r++) {
@@ -478,16 +624,14 @@ static int exc_fill(wi_run *run, wi_kind kind, const wi_table *tab, wi_axis *fax
             break;
         }
         seen[at] = tab->line[r];
-        cover[b * nw + w] = 1;
         double s = kind == WI_K4 ? pow(run->ulen, -is_rot(i))
                                  : run->rho * run->g * pow(run->ulen, 2 + is_rot(i));
         X[2 * at] = wi_at(tab, r, 5) * s;
         X[2 * at + 1] = flip * wi_at(tab, r, 6) * s;
     }
     if (!rc)
-        rc = check_cover(run, tab, cover, fax, hax, err);
+        rc = check_blocks(run, tab, seen, run->nmodes, fax, hax, exc_name(kind), err);
     free(seen);
-    free(cover);
     return rc;
 }
 
@@ -553,17 +697,15 @@ static int drift_fill(wi_run *run, wi_kind kind, const wi_table *tab, const unsi
                       hk_error *err)
 {
     size_t M = run->nmodes, nw = fax->n, nb = hax->n;
-    long *seen = zalloc(nb * nw * M, sizeof *seen);
-    unsigned char *cover = zalloc(nb * nw, 1);
-    int rc = !seen || !cover ? hk_fail(err, HK_ENOMEM, "%s: out of memory", tab->file) : HK_OK;
+    long *seen = zalloc(nb * nw * 2 * M, sizeof *seen);
+    int rc = !seen ? hk_fail(err, HK_ENOMEM, "%s: out of memory", tab->file) : HK_OK;
     double *F = rec->data;
     for (size_t r = 0; !rc && r < tab->nrows; r++) {
         size_t i;
-        if (body_frame_moment(run, wi_at(tab, r, 3))) {
-            st->body_frame++;
-            continue;
-        }
-        if ((rc = mode_at(run, tab, r, 3, &i, err)))
+        int body_frame = body_frame_moment(run, wi_at(tab, r, 3));
+        if (body_frame)
+            i = (size_t)(-wi_at(tab, r, 3)) - 1;
+        else if ((rc = mode_at(run, tab, r, 3, &i, err)))
             break;
         if (!uni[r]) {
             st->bidir++;
@@ -571,12 +713,16 @@ static int drift_fill(wi_run *run, wi_kind kind, const wi_table *tab, const unsi
         }
         size_t w = wi_axis_index(fax, wi_at(tab, r, 0)), b = wi_axis_index(hax, wi_at(tab, r, 1));
         size_t at = (b * nw + w) * M + i;
-        if (seen[at]) {
-            rc = duplicate(tab, r, seen[at], err);
+        size_t key = (b * nw + w) * 2 * M + (body_frame ? M : 0) + i;
+        if (seen[key]) {
+            rc = duplicate(tab, r, seen[key], err);
             break;
         }
-        seen[at] = tab->line[r];
-        cover[b * nw + w] = 1;
+        seen[key] = tab->line[r];
+        if (body_frame) {
+            st->body_frame++;
+            continue;
+        }
         if (kind == WI_K8 && i % 6 != 0 && i % 6 != 1 && i % 6 != 5) {
             st->other_modes++;   /* far-field drift exists for surge, sway, yaw only */
             continue;
@@ -586,9 +732,8 @@ static int drift_fill(wi_run *run, wi_kind kind, const wi_table *tab, const unsi
         st->big_im = fmax(st->big_im, fabs(wi_at(tab, r, 7)));
     }
     if (!rc)
-        rc = check_cover(run, tab, cover, fax, hax, err);
+        rc = check_blocks(run, tab, seen, 2 * M, fax, hax, rec->name, err);
     free(seen);
-    free(cover);
     return rc;
 }
 
@@ -665,7 +810,7 @@ static int drift(wi_run *run, wi_kind kind, const wi_table *tab, hk_error *err)
     if (!rc)
         rc = adopt(run, &run->head, &ha, 0, 0, tab, 1, &hax, err);
     if (!rc)
-        rc = too_big(tab, hax->n, fax->n, run->nmodes, 1, err);
+        rc = too_big(tab, hax->n, fax->n, run->nmodes, 2, err);
     if (!rc)
         rc = drift_record(run, kind, tab, hax->n, fax->n, &rec, err);
     if (!rc)

@@ -1,10 +1,11 @@
 #!/bin/sh
-# wamit2db.sh TOOL DATADIR -- runs wamit2db as a user would: every data set
+# wamit2db.sh TOOL DATADIR [MANPAGE] -- runs wamit2db as a user would: every data set
 # imports, output is an HDB stream, errors give "file:line:", exit 1 and no
 # output file, usage errors exit 2.
 set -u
 tool=$1
 data=$2
+man=${3:-}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/wamit2db.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 fails=0
@@ -74,8 +75,44 @@ bad "$b/truncated.3" 'truncated.3:2: expected 7 numbers, found 5'
 bad "$b/header-only.1" 'header-only.1:1: no data rows in the file'
 bad "$b/two-headers.1" 'two-headers.1:2: expected 4 to 5 numbers, found 6'
 bad "$b/empty.3" 'empty.3: the file is empty'
+bad "$b/short-block.3" 'short-block.3:4: heading 0 deg at period 5 s: no row for mode 5'
+bad "$b/missing-row.3" 'missing-row.3:3: heading 90 deg at period 10 s: no row for mode 1'
+bad "$b/missing-block.3" 'missing-block.3:6: end of the file: no rows for heading 90 deg at period 5 s'
+bad "$b/missing-pair.1" 'missing-pair.1:7: period 5 s: no row for (i, j) = (1, 1)'
+bad "$b/short-special.1" 'short-special.1:3: the infinite-frequency rows have no row for (i, j) = (3, 3)'
+bad "$b/short-block.9" 'short-block.9:4: heading 0 deg at period 5 s: no row for mode 6'
 bad "$w/f2t-buoya5" 'several runs'
 bad "$tmp/nothing-here" 'no such file'
+# a real run cut short (at a line end) or with one row deleted
+cut() {   # cut EXT SEDSCRIPT PATTERN: tanker with tanker.EXT edited
+    rm -rf "$tmp/cut"
+    mkdir "$tmp/cut" && cp "$w/mss-tanker/"tanker.* "$tmp/cut/" || { fail "cut: copy"; return; }
+    sed "$2" "$w/mss-tanker/tanker.$1" >"$tmp/cut/tanker.$1"
+    bad "$tmp/cut/tanker" "$3"
+}
+cut 3 '6610,$d' 'tanker.3:6607: heading 180 deg at period 163.88 s: no row for mode 4'
+cut 3 37d 'tanker.3:37: heading 60 deg at period 1.05 s: no row for mode 1'
+cut 4 '$d' 'tanker.4:6607: heading 180 deg at period 163.88 s: no row for mode 6'
+cut 9 '$d' 'tanker.9:9910: heading 180 deg at period 163.88 s: no row for mode -6'
+cut 1 '$d' 'tanker.1:1063: period 163.88 s: no row for (i, j) = (6, 6)'
+cut 1 '/^  0.105000E+01 *1 *1 /d' 'tanker.1:[0-9]*: period 1.05 s: no row for (i, j) = (1, 1)'
+# scales that overflow: exit 1, the record and the option named
+bad_opt() {   # bad_opt PATTERN ARGS...
+    pat=$1
+    shift
+    rm -f "$tmp/bad.hdb"
+    "$tool" "$@" -o "$tmp/bad.hdb" 2>"$tmp/bad.err"
+    rc=$?
+    [ $rc -eq 1 ] || fail "$*: exit $rc, expected 1"
+    grep -q "^wamit2db: .*$pat" "$tmp/bad.err" || fail "$*: message: $(cat "$tmp/bad.err")"
+    [ -e "$tmp/bad.hdb" ] && fail "$*: output file left behind"
+}
+bad_opt 'hydro/added_mass: .* infinite after scaling to SI units: --rho 1e+308 is out of range' \
+    --rho 1e308 "$w/mss-tanker/tanker"
+bad_opt 'hydro/added_mass: .* infinite after scaling to SI units: --ulen 1e+100 is out of range' \
+    --ulen 1e100 "$w/mss-tanker/tanker"
+bad_opt 'hydro/excitation: .* infinite after scaling to SI units: --g 1e+307 is out of range' \
+    --g 1e307 "$w/mss-tanker/tanker"
 # a failing import on stdout writes no end record: nothing at all here
 "$tool" "$b/nan.1" >"$tmp/fail.hdb" 2>/dev/null
 [ -s "$tmp/fail.hdb" ] && fail "failed import wrote to stdout"
@@ -94,7 +131,20 @@ usage --rho abc "$w/mss-tanker/tanker"
 usage --depth nan "$w/mss-tanker/tanker"
 usage --first-column 5 "$w/mss-tanker/tanker"
 usage --writer nemoh "$w/mss-tanker/tanker"
+usage -
+usage -q - "$w/mss-tanker/tanker"
+"$tool" - 2>&1 | grep -q "standard input is not supported" || fail "'-': message"
 "$tool" --help | grep -q '^Usage: wamit2db' || fail "--help"
+# --help and the man page list the same options
+if [ -n "$man" ]; then
+    "$tool" --help | grep -o -- '--[a-z][a-z-]*' | sort -u >"$tmp/help.opts"
+    sed -n '/^\.SH OPTIONS/,/^\.SH /p' "$man" | sed 's/\\-/-/g' |
+        grep -o -- '--[a-z][a-z-]*' | sort -u >"$tmp/man.opts"
+    cmp -s "$tmp/help.opts" "$tmp/man.opts" ||
+        fail "--help and the man page differ: $(diff "$tmp/help.opts" "$tmp/man.opts" | tr '\n' ' ')"
+    "$tool" --help | grep -q -- '-o, --output' || fail "--help: no -o, --output"
+    [ -s "$tmp/help.opts" ] || fail "no options found in --help"
+fi
 "$tool" --version | grep -q '^wamit2db (hydrokit) ' || fail "--version"
 
 [ $fails -eq 0 ] && echo "wamit2db.sh: all passed"

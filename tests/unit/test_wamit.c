@@ -515,6 +515,51 @@ static void test_bad_files(void)
     expect_error(BAD "freqmix/freqmix", "freqmix.3:2: ", "freqmix.1");
     expect_error(BAD "truncated.3", "truncated.3:2: ", "expected 7 numbers, found 5");
     expect_error(BAD "no-such-run", "no-such-run", "no such file");
+    /* cut short or rows deleted: an error, not zeros */
+    expect_error(BAD "short-block.3", "short-block.3:4: ",
+                 "heading 0 deg at period 5 s: no row for mode 5");
+    expect_error(BAD "missing-row.3", "missing-row.3:3: ",
+                 "heading 90 deg at period 10 s: no row for mode 1");
+    expect_error(BAD "missing-block.3", "missing-block.3:6: ",
+                 "end of the file: no rows for heading 90 deg at period 5 s");
+    expect_error(BAD "missing-pair.1", "missing-pair.1:7: ",
+                 "period 5 s: no row for (i, j) = (1, 1)");
+    expect_error(BAD "short-special.1", "short-special.1:3: ",
+                 "the infinite-frequency rows have no row for (i, j) = (3, 3)");
+    expect_error(BAD "short-block.9", "short-block.9:4: ",
+                 "heading 0 deg at period 5 s: no row for mode 6");
+}
+
+/* Scales so large that values overflow: an error naming record and scale. */
+static void test_overflow(void)
+{
+    wamit_options opt;
+    wamit_options_init(&opt);
+    opt.rho = 1e308;
+    const char *paths[1] = {HK_TEST_DATA "/wamit/mss-tanker/tanker"};
+    hdb_set *set = import_n(paths, 1, &opt);
+    CHECK(set == NULL);
+    hdb_set_free(set);
+    CHECK(strstr(last_err.msg, "hydro/added_mass: ") && strstr(last_err.msg, "--rho 1e+308"));
+    wamit_options_init(&opt);
+    opt.ulen = 1e100;
+    set = import_n(paths, 1, &opt);
+    CHECK(set == NULL);
+    hdb_set_free(set);
+    CHECK(strstr(last_err.msg, "infinite after scaling") && strstr(last_err.msg, "--ulen 1e+100"));
+    /* from memory too, and through the RAO, which only ULEN scales */
+    wamit_options_init(&opt);
+    opt.ulen = 1e-300;
+    set = import_mem("r.4", "1.0 0 4 1.0E+10 0 1.0E+10 0\n", &opt);
+    CHECK(set == NULL);
+    hdb_set_free(set);
+    CHECK(strstr(last_err.msg, "hydro/rao: ") && strstr(last_err.msg, "--ulen 1e-300"));
+    /* an infinite depth is fine */
+    wamit_options_init(&opt);
+    opt.depth = INFINITY;
+    set = import_mem("d.hst", "1 1 2\n", &opt);
+    CHECK(set != NULL && isinf(scalar(set, "env/depth")));
+    hdb_set_free(set);
 }
 
 static void expect_mem_error(const char *name, const char *text, const char *where,
@@ -545,8 +590,8 @@ static void test_bad_memory(void)
                      "1.0 0 1 2.000000E+00 0.000000E+00 1.000000E+00 0.000000E+00\n",
                      "a.3:1: ", "Mod/Pha");
     /* a heading missing at one frequency */
-    expect_mem_error("a.3", "1.0 0 1 1 0 1 0\n1.0 90 1 1 0 1 0\n2.0 0 1 1 0 1 0\n", "a.3: ",
-                     "no rows for heading 90 deg at period 2 s");
+    expect_mem_error("a.3", "1.0 0 1 1 0 1 0\n1.0 90 1 1 0 1 0\n2.0 0 1 1 0 1 0\n", "a.3:3: ",
+                     "end of the file: no rows for heading 90 deg at period 2 s");
     /* QTF: a pair missing in both orders; a pair given twice with other values */
     expect_mem_error("a.12d", "10 10 0 0 1 1 0 1 0\n10 5 0 0 1 1 0 1 0\n", "a.12d: ",
                      "no rows for the pair period 5 s, period 5 s");
@@ -576,7 +621,8 @@ static void test_memory_rules(void)
                               "  0.0 1 1 5.0D+02\n\n"
                               "  2.0 1 1 7.0d+02 1.5D+01\n"
                               "  2.0 3 3 2.0E+02 1.0\n"
-                              "  4.0 1 1 8.0E+02 2.0\n",
+                              "  4.0 1 1 8.0E+02 2.0\n"
+                              "  4.0 3 3 1.0E+02 0.5\n",
                               NULL);
     CHECK(set != NULL);
     const hdb_record *om = rec(set, "hydro/omega", HDB_F64, (uint64_t[]){2, 0});
@@ -666,6 +712,22 @@ static void test_memory_rules(void)
     CHECK(report_has("bi-directional") && report_has("other than 1, 2, 6"));
     hdb_set_free(set);
 
+    /* a mode in no block (IMODE off) is zero and reported; in some blocks only,
+       an error naming the block; .1 pairs likewise */
+    set = import_mem("z.3", "2.0 0 1 1 0 1 0\n2.0 0 3 2 0 2 0\n1.0 0 1 1 0 1 0\n"
+                            "1.0 0 3 2 0 2 0\n", NULL);
+    CHECK(set != NULL && report_has("z.3: modes 2, 4, 5, 6 in no row: zero"));
+    hdb_set_free(set);
+    expect_mem_error("z.3", "2.0 0 1 1 0 1 0\n2.0 0 3 2 0 2 0\n1.0 0 1 1 0 1 0\n", "z.3:3: ",
+                     "heading 0 deg at period 1 s: no row for mode 3");
+    set = import_mem("z.1", "2.0 1 1 5 1\n2.0 3 3 5 1\n1.0 3 3 5 1\n1.0 1 1 5 1\n", NULL);
+    CHECK(set != NULL && report_has("z.1: 2 of the 36 (i, j) pairs listed at every period"));
+    hdb_set_free(set);
+    expect_mem_error("z.1", "2.0 1 1 5 1\n2.0 3 3 5 1\n1.0 3 3 5 1\n1.0 1 3 5 1\n", "z.1:1: ",
+                     "period 2 s: no row for (i, j) = (1, 3)");
+    expect_mem_error("z.9", "2 0 0 1 1 0 1 0\n2 0 0 -4 1 0 1 0\n1 0 0 1 1 0 1 0\n", "z.9:3: ",
+                     "no row for mode -4");
+
     /* input files alone import too (scales only) */
     set = import_mem("o.out", " Gravity:     9.81000                Length scale:        2.00000\n"
                               " Water depth:        infinite       Water density:     1000.0\n",
@@ -722,6 +784,7 @@ int main(void)
     test_hams();
     test_bad_files();
     test_bad_memory();
+    test_overflow();
     test_memory_rules();
     test_several_drifts();
     wamit_report_free(&last_rep);
