@@ -77,6 +77,16 @@ static int parse_overlap(const hk_tool *tool, const char *v, double *f)
     return 0;
 }
 
+/* "motion" and "ts/motion" name the same series. */
+static int same_series(const char *a, const char *b)
+{
+    if (strncmp(a, "ts/", 3) == 0)
+        a += 3;
+    if (strncmp(b, "ts/", 3) == 0)
+        b += 3;
+    return strcmp(a, b) == 0;
+}
+
 static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
 {
     const char *s = argv[*i];
@@ -99,6 +109,9 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         const char *v = value_of(argc, argv, i, "--record");
         if (!v || !*v)
             return hk_cli_usage(tool, "--record needs a record name");
+        for (size_t k = 0; k < a->nnames; k++)
+            if (same_series(a->names[k], v))
+                return hk_cli_usage(tool, "--record %s is given twice", v);
         a->names[a->nnames++] = v;
         return 0;
     }

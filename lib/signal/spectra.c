@@ -243,9 +243,35 @@ static int set_method(const run *r, hdb_record *rec, hk_error *err)
     return rc;
 }
 
+/* Channel values near the top of the double range square to infinity: the
+ * spectra and moments must come out finite (tz alone may be NaN, for a
+ * channel with m2 = 0), or the run fails naming the record. */
+static int check_output_finite(const run *r, const hdb_record *rec, hk_error *err)
+{
+    if (rec->type != HDB_F64 || strcmp(rec->name, OMEGA_NAME) == 0)
+        return HK_OK;
+    int moments = has_prefix(rec->name, "spectrum_moments/");
+    const double *v = rec->data;
+    uint64_t n = hdb_record_count(rec);
+    for (uint64_t k = 0; k < n; k++) {
+        if (moments && k % 7 == 5)   /* tz */
+            continue;
+        if (!isfinite(v[k]))
+            return hk_fail(err, HK_EINVAL, "%s: record '%s': value %llu overflows (%g): "
+                           "the channel's values are too large to square", r->label,
+                           rec->name, (unsigned long long)k, v[k]);
+    }
+    return HK_OK;
+}
+
 static int put(run *r, hdb_record *rec, hk_error *err)
 {
-    int rc = hdb_set_put(r->out, rec, err);
+    int rc = check_output_finite(r, rec, err);
+    if (rc) {
+        hdb_record_free(rec);
+        return rc;
+    }
+    rc = hdb_set_put(r->out, rec, err);
     return rc ? hk_fail_prefix(err, rc, "%s", r->label) : HK_OK;
 }
 

@@ -149,6 +149,7 @@ usage "--window: expected bartlett, hann or rect" --window triang
 usage "unknown option '--frobnicate'" --frobnicate
 usage "more than one input" "$tmp/in.hdb"
 usage "--record needs a record name" --record
+usage "--record ts/motion is given twice" --record motion --record ts/motion
 
 [ $fails -eq 0 ] && echo "spec-fft.sh: all passed"
 exit $((fails != 0))
