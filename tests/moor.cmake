@@ -14,3 +14,7 @@ if(TARGET moorstep AND TARGET wamit2db AND TARGET irf AND TARGET spec-bin AND TA
       "MOORSTEP=$<TARGET_FILE:moorstep>;WAMIT2DB=$<TARGET_FILE:wamit2db>;IRF=$<TARGET_FILE:irf>;SPECBIN=$<TARGET_FILE:spec-bin>;QTF=$<TARGET_FILE:qtf-newman>;HDB=$<TARGET_FILE:hdb>;DATA=${HK_TEST_DATA};BERTH=${CMAKE_SOURCE_DIR}/share/berth/tanker-berth.yaml;WORK=${CMAKE_CURRENT_BINARY_DIR}/work/moorstep")
   endif()
 endif()
+if(TARGET hk_moor AND TARGET hk_irf AND TARGET hk_wamit)
+  hk_unit_test(test_moor_verify hk_moor hk_irf hk_wamit hk_hdb m)
+  target_compile_definitions(test_moor_verify PRIVATE HK_SHARE="${CMAKE_SOURCE_DIR}/share")
+endif()

@@ -28,7 +28,13 @@ static const char usage_text[] =
     "      --decay MODE=A     free decay in calm water from the equilibrium offset by A\n"
     "                         (m or rad) in MODE (surge .. yaw or 1 .. 6): natural\n"
     "                         period and logarithmic decrement (record decay/result)\n"
-    "      --summary          print the statistics of the run on stderr\n"
+    "      --summary          print the statistics of the run on stderr (degrees and\n"
+    "                         tonnes-force; the records stay SI)\n"
+    "      --radiation FORM   L (irf/L, default), K (irf/K) or state-space (irf/ss_*)\n"
+    "                         (overrides run: radiation)\n"
+    "      --roll-damping Z   extra roll damping, fraction Z of critical\n"
+    "                         (overrides extra_roll_damping)\n"
+    "      --forces           also write ts/force_first_order, ts/force_second_order\n"
     "      --dt S             time step (overrides run: dt)\n"
     "      --duration S       length of the run (overrides run: duration)\n"
     "      --ramp S           cosine ramp of the wave loads (overrides run: ramp)\n"
@@ -41,7 +47,9 @@ static const char usage_text[] =
 
 typedef struct args {
     const char *in, *out, *berth;
-    int quiet, no_second_order, has_seed, summary;
+    int quiet, no_second_order, has_seed, summary, forces;
+    int radiation;               /* MOOR_RADIATION_*, or -1: from the berth file */
+    double roll_damping;         /* < 0: from the berth file */
     int decay_mode;              /* 0 .. 5, or -1 */
     double decay_amplitude;
     unsigned long long seed;
@@ -116,6 +124,23 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->summary = 1;
         return 0;
     }
+    if (strcmp(argv[*i], "--forces") == 0) {
+        a->forces = 1;
+        return 0;
+    }
+    if (is_opt(argv[*i], "--radiation")) {
+        const char *v = value_of(argc, argv, i, "--radiation");
+        a->radiation = v ? moor_radiation_parse(v) : -1;
+        return a->radiation >= 0 ? 0
+                                 : hk_cli_usage(tool, "--radiation: expected L, K or state-space");
+    }
+    if (is_opt(argv[*i], "--roll-damping")) {
+        int rc = number(tool, "--roll-damping", value_of(argc, argv, i, "--roll-damping"), 1,
+                        &a->roll_damping);
+        if (!rc && !(a->roll_damping < 1))
+            rc = hk_cli_usage(tool, "--roll-damping: a fraction of critical below 1");
+        return rc;
+    }
     if (is_opt(argv[*i], "--decay"))
         return parse_decay(tool, value_of(argc, argv, i, "--decay"), a);
     const char *s = argv[*i];
@@ -154,6 +179,8 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     memset(a, 0, sizeof *a);
     a->dt = a->duration = a->ramp = -1;
     a->decay_mode = -1;
+    a->radiation = -1;
+    a->roll_damping = -1;
     int only_paths = 0;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
@@ -193,6 +220,10 @@ static void options_from(const args *a, const moor_berth *b, moor_options *o)
     o->calm = a->decay_mode >= 0;
     o->has_seed = a->has_seed;
     o->seed = a->seed;
+    o->radiation = a->radiation >= 0 ? a->radiation
+                   : b->radiation >= 0 ? b->radiation : MOOR_RADIATION_L;
+    o->roll_damping = a->roll_damping;
+    o->force_histories = a->forces;
 }
 
 /* Reads the input and drops the records a previous run of moorstep wrote. */
@@ -264,6 +295,10 @@ static int decay_record(const hk_tool *tool, const args *a, const moor_result *r
     return hdb_set_put(set, rec, err);
 }
 
+#define TONNE_FORCE 9806.65
+
+/* One row of statistics: motions of the CoG in m and degrees, forces in
+ * tonnes-force (the records stay SI). */
 static void summary_of(const hk_tool *tool, const hdb_set *set, const char *name,
                        const char *what)
 {
@@ -272,20 +307,27 @@ static void summary_of(const hk_tool *tool, const hdb_set *set, const char *name
         return;
     const double *s = r->data;
     size_t n = r->ndims > 1 ? r->dims[0] : 1;
+    int motion = strcmp(what, "motion") == 0, force = !motion && strcmp(what, "wave") != 0;
     for (size_t i = 0; i < n; i++, s += MOOR_NSTATS) {
         char label[32];
-        if (strcmp(what, "motion") == 0)
+        const char *unit = force ? "t" : motion && i >= 3 ? "deg" : "m";
+        double f = force ? 1 / TONNE_FORCE : motion && i >= 3 ? 180 / M_PI : 1, v[6];
+        for (int k = 0; k < 6; k++)
+            v[k] = f * s[k];
+        if (motion)
             snprintf(label, sizeof label, "%s", mode_names[i]);
         else
             snprintf(label, sizeof label, "%zu", i + 1);
-        fprintf(stderr, "%s: %-6s %-6s max %11.5g  min %11.5g  mean %11.5g  std %11.5g  "
-                "sig %11.5g  mpm %11.5g\n", tool->name, what, label, s[0], s[1], s[2], s[3],
-                s[4], s[5]);
+        fprintf(stderr, "%s: %-6s %-6s %-3s max %11.5g  min %11.5g  mean %11.5g  std %11.5g  "
+                "sig %11.5g  mpm %11.5g\n", tool->name, what, label, unit, v[0], v[1], v[2],
+                v[3], v[4], v[5]);
     }
 }
 
 static void summary(const hk_tool *tool, const hdb_set *set)
 {
+    fprintf(stderr, "%s: statistics after the ramp (motions of the centre of gravity; "
+            "m, deg, t = tonnes-force)\n", tool->name);
     summary_of(tool, set, "stats/wave_elevation", "wave");
     summary_of(tool, set, "stats/motion", "motion");
     summary_of(tool, set, "stats/line_tension", "line");

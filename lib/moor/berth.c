@@ -15,6 +15,7 @@ void moor_berth_init(moor_berth *b)
     memset(b, 0, sizeof *b);
     b->dt = 0.1;
     b->equilibrium = 1;
+    b->radiation = -1;
 }
 
 void moor_berth_free(moor_berth *b)
@@ -234,7 +235,8 @@ static int read_modes(const ctx *c, struct fy_node *n, const char *what, double 
 
 static int read_run(const ctx *c, struct fy_node *n, moor_berth *b)
 {
-    static const char *const keys[] = {"dt", "duration", "ramp", "equilibrium", NULL};
+    static const char *const keys[] = {"dt", "duration", "ramp", "equilibrium", "radiation",
+                                       NULL};
     struct fy_node *v;
     int rc = check_keys(c, n, "run", keys);
     if (!rc)
@@ -250,6 +252,18 @@ static int read_run(const ctx *c, struct fy_node *n, moor_berth *b)
     }
     if (!rc && (v = child(n, "equilibrium")))
         rc = get_bool(c, v, "equilibrium", &b->equilibrium);
+    if (!rc && (v = child(n, "radiation"))) {
+        size_t len;
+        const char *s = fy_node_is_scalar(v) ? fy_node_get_scalar(v, &len) : NULL;
+        char buf[16] = "";
+        if (s && len < sizeof buf) {
+            memcpy(buf, s, len);
+            buf[len] = 0;
+        }
+        b->radiation = moor_radiation_parse(buf);
+        if (b->radiation < 0)
+            rc = fail_at(c, v, "'radiation': expected L, K or state-space");
+    }
     if (!rc && b->duration < b->dt)
         rc = fail_at(c, n, "run: 'duration' %g s is shorter than 'dt' %g s", b->duration, b->dt);
     return rc;
@@ -392,7 +406,8 @@ static int read_items(const ctx *c, struct fy_node *n, const char *what, moor_be
 
 static int read_root(const ctx *c, struct fy_node *root, moor_berth *b)
 {
-    static const char *const keys[] = {"run", "springs", "damping", "lines", "fenders", NULL};
+    static const char *const keys[] = {"run", "springs", "damping", "extra_roll_damping",
+                                       "constant_force", "lines", "fenders", NULL};
     struct fy_node *v;
     if (!root)
         return fail_at(c, NULL, "empty berth file");
@@ -405,6 +420,13 @@ static int read_root(const ctx *c, struct fy_node *root, moor_berth *b)
         rc = read_modes(c, v, "springs", b->springs);
     if (!rc && (v = child(root, "damping")))
         rc = read_modes(c, v, "damping", b->damping);
+    if (!rc && (v = child(root, "extra_roll_damping"))) {
+        rc = get_number(c, v, "extra_roll_damping", &b->roll_damping_ratio);
+        if (!rc && !(b->roll_damping_ratio >= 0 && b->roll_damping_ratio < 1))
+            rc = fail_at(c, v, "'extra_roll_damping': a fraction of critical, 0 <= z < 1");
+    }
+    if (!rc && (v = child(root, "constant_force")))
+        rc = get_vector(c, v, "constant_force", b->constant_force, 6);
     if (!rc && (v = child(root, "lines")))
         rc = read_items(c, v, "lines", b);
     if (!rc && (v = child(root, "fenders")))

@@ -1,4 +1,5 @@
-/* The static equilibrium in calm water: Newton with a central-difference
+/* The static equilibrium in calm water (with the constant wind/current
+ * load): Newton with a central-difference
  * Jacobian and a backtracking line search. */
 #include <math.h>
 #include <string.h>
@@ -6,10 +7,10 @@
 #include "moor.h"
 #include "moor_internal.h"
 
-/* G(x) = F_lines + F_fenders - C x; moments scaled by 1/scale (N). */
+/* G(x) = F_const + F_lines + F_fenders - C x. */
 static void residual(const moor_model *m, int fixed, const double x[6], double g[6])
 {
-    memset(g, 0, 6 * sizeof *g);
+    memcpy(g, m->constant_force, 6 * sizeof *g);
     if (m->berth)
         moor_berth_loads_fixed(m->berth, m->reference, x, fixed, g, NULL, NULL);
     for (int i = 0; i < 6; i++)

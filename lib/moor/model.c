@@ -16,6 +16,10 @@ void moor_model_init(moor_model *m)
 void moor_model_free(moor_model *m)
 {
     free(m->kernel);
+    free(m->kernel_rev);
+    free(m->ss_a);
+    free(m->ss_b);
+    free(m->ss_c);
     free(m->omega);
     free(m->amplitude);
     free(m->phase);
@@ -30,6 +34,25 @@ void moor_options_init(moor_options *o)
     o->dt = 0.1;
     o->second_order = 1;
     o->equilibrium = 1;
+    o->radiation = MOOR_RADIATION_L;
+    o->roll_damping = -1;
+}
+
+int moor_radiation_parse(const char *s)
+{
+    if (strcmp(s, "L") == 0)
+        return MOOR_RADIATION_L;
+    if (strcmp(s, "K") == 0)
+        return MOOR_RADIATION_K;
+    if (strcmp(s, "state-space") == 0)
+        return MOOR_RADIATION_SS;
+    return -1;
+}
+
+const char *moor_radiation_name(int radiation)
+{
+    return radiation == MOOR_RADIATION_K ? "K" : radiation == MOOR_RADIATION_SS ? "state-space"
+                                                                                 : "L";
 }
 
 /* A f64 record of exactly the given dims. */
@@ -70,15 +93,55 @@ static int load_matrices(moor_model *m, const hdb_set *in, const char *label, hk
             return rc;
         memcpy(m->reference, ref, 3 * sizeof *ref);
     }
+    memcpy(m->cog, m->reference, sizeof m->cog);
+    if (hdb_set_find(in, "body/cog")) {
+        const double *g;
+        rc = get_f64(in, label, "body/cog", 2, d13, &g, err);
+        if (rc)
+            return rc;
+        memcpy(m->cog, g, 3 * sizeof *g);
+        m->has_cog = 1;
+    }
     return HK_OK;
 }
 
-/* irf/L resampled at k dt (linear), k dt <= the last irf time. */
-static int load_kernel(moor_model *m, const hdb_set *in, const char *label, double dt,
-                       hk_error *err)
+/* The convolution's layout: w_k kernel_k for k = nk-1 .. 1 per entry,
+ * trapezoid weights dt, ..., dt, dt/2 (the last sample).  The K form
+ * also takes L(T) = int_0^T K dt (the same trapezoid, dt/2 at k = 0) off
+ * the oldest sample: int_0^T K v = int_0^T L a + L(T) v(t - T), so that
+ * the two forms are the same equation (moor.md, "The K form"). */
+static int reverse_kernel(moor_model *m, double dt, int radiation, hk_error *err)
 {
-    if (!hdb_set_find(in, "irf/L"))
+    size_t n = m->nk - 1;
+    m->kernel_rev = calloc(36 * (n ? n : 1), sizeof *m->kernel_rev);
+    if (!m->kernel_rev)
+        return hk_fail(err, HK_ENOMEM, "out of memory for the kernel");
+    for (size_t e = 0; e < 36 && n; e++) {
+        double LT = 0.5 * dt * m->kernel[e];
+        for (size_t q = 0; q < n; q++) {
+            size_t k = n - q;
+            double w = k + 1 == m->nk ? 0.5 * dt : dt;
+            m->kernel_rev[n * e + q] = w * m->kernel[36 * k + e];
+            LT += w * m->kernel[36 * k + e];
+        }
+        if (radiation == MOOR_RADIATION_K)
+            m->kernel_rev[n * e] -= LT;
+    }
+    return HK_OK;
+}
+
+/* irf/L (or irf/K) resampled at k dt (linear), k dt <= the last irf time. */
+static int load_kernel(moor_model *m, const hdb_set *in, const char *label, double dt,
+                       int radiation, hk_error *err)
+{
+    const char *name = radiation == MOOR_RADIATION_K ? "irf/K" : "irf/L";
+    if (radiation == MOOR_RADIATION_SS)
         return HK_OK;
+    if (!hdb_set_find(in, name)) {
+        if (radiation == MOOR_RADIATION_K)
+            return hk_fail(err, HK_EINVAL, "%s: no record 'irf/K' for --radiation K", label);
+        return HK_OK;
+    }
     const double *t, *L;
     uint64_t d1[1] = {0};
     int rc = get_f64(in, label, "irf/time", 1, d1, &t, err);
@@ -86,7 +149,7 @@ static int load_kernel(moor_model *m, const hdb_set *in, const char *label, doub
         return rc;
     size_t nt = hdb_set_find(in, "irf/time")->dims[0];
     uint64_t d3[3] = {nt, 6, 6};
-    rc = get_f64(in, label, "irf/L", 3, d3, &L, err);
+    rc = get_f64(in, label, name, 3, d3, &L, err);
     if (rc)
         return rc;
     if (nt < 2 || t[0] != 0)
@@ -107,6 +170,74 @@ static int load_kernel(moor_model *m, const hdb_set *in, const char *label, doub
             s = 1;
         for (int e = 0; e < 36; e++)
             m->kernel[36 * k + e] = (1 - s) * L[36 * j + e] + s * L[36 * (j + 1) + e];
+    }
+    return reverse_kernel(m, dt, radiation, err);
+}
+
+/* ---- the state-space radiation model ------------------------------------------ */
+
+static int load_ss_orders(moor_model *m, const hdb_set *in, const char *label, size_t *nmax,
+                          hk_error *err)
+{
+    const hdb_record *r;
+    int rc = hdb_set_get(in, "irf/ss_order", HDB_I64, 2, &r, err);
+    if (rc)
+        return hk_fail_prefix(err, rc, "%s: --radiation state-space needs the records of "
+                              "irf --state-space", label);
+    if (r->dims[0] != 6 || r->dims[1] != 6)
+        return hk_fail(err, HK_EINVAL, "%s: record 'irf/ss_order': shape is not [6][6]", label);
+    const int64_t *ord = r->data;
+    *nmax = 0;
+    m->nss = 0;
+    for (int e = 0; e < 36; e++) {
+        if (ord[e] < 0 || ord[e] > 1000)
+            return hk_fail(err, HK_EINVAL, "%s: record 'irf/ss_order': order %lld", label,
+                           (long long)ord[e]);
+        m->ss_order[e] = (int)ord[e];
+        m->ss_offset[e] = m->nss;
+        m->nss += (size_t)ord[e];
+        if ((size_t)ord[e] > *nmax)
+            *nmax = (size_t)ord[e];
+    }
+    return HK_OK;
+}
+
+/* irf/ss_a [6][6][n][n], ss_b, ss_c [6][6][n] packed per entry at its order. */
+static int load_state_space(moor_model *m, const hdb_set *in, const char *label,
+                            hk_error *err)
+{
+    size_t n = 0;
+    int rc = load_ss_orders(m, in, label, &n, err);
+    if (rc)
+        return rc;
+    const double *A = NULL, *B = NULL, *C = NULL;
+    uint64_t d4[4] = {6, 6, n, n}, d3[3] = {6, 6, n};
+    if (n) {
+        rc = get_f64(in, label, "irf/ss_a", 4, d4, &A, err);
+        if (!rc)
+            rc = get_f64(in, label, "irf/ss_b", 3, d3, &B, err);
+        if (!rc)
+            rc = get_f64(in, label, "irf/ss_c", 3, d3, &C, err);
+        if (rc)
+            return rc;
+    }
+    size_t sq = 0;
+    for (int e = 0; e < 36; e++)
+        sq += (size_t)m->ss_order[e] * (size_t)m->ss_order[e];
+    m->ss_a = malloc((sq ? sq : 1) * sizeof *m->ss_a);
+    m->ss_b = malloc((m->nss ? m->nss : 1) * sizeof *m->ss_b);
+    m->ss_c = malloc((m->nss ? m->nss : 1) * sizeof *m->ss_c);
+    if (!m->ss_a || !m->ss_b || !m->ss_c)
+        return hk_fail(err, HK_ENOMEM, "out of memory for the state-space model");
+    size_t pa = 0;
+    for (size_t e = 0; e < 36; e++) {
+        size_t o = (size_t)m->ss_order[e], off = m->ss_offset[e];
+        for (size_t p = 0; p < o; p++) {
+            for (size_t q = 0; q < o; q++)
+                m->ss_a[pa++] = A[(e * n + p) * n + q];
+            m->ss_b[off + p] = B[e * n + p];
+            m->ss_c[off + p] = C[e * n + p];
+        }
     }
     return HK_OK;
 }
@@ -253,9 +384,12 @@ int moor_model_load(moor_model *m, const hdb_set *in, const char *label,
                     const moor_berth *berth, const moor_options *opt, hk_error *err)
 {
     moor_model_init(m);
+    m->radiation = opt->radiation;
     int rc = load_matrices(m, in, label, err);
     if (!rc)
-        rc = load_kernel(m, in, label, opt->dt, err);
+        rc = load_kernel(m, in, label, opt->dt, opt->radiation, err);
+    if (!rc && opt->radiation == MOOR_RADIATION_SS)
+        rc = load_state_space(m, in, label, err);
     if (!rc)
         rc = load_waves(m, in, label, opt, err);
     if (rc) {
@@ -267,7 +401,19 @@ int moor_model_load(moor_model *m, const hdb_set *in, const char *label,
             m->stiffness[i] += berth->springs[i];
             m->damping[i] += berth->damping[i];
         }
+        memcpy(m->constant_force, berth->constant_force, sizeof m->constant_force);
         m->berth = berth;
+    }
+    double zeta = opt->roll_damping >= 0 ? opt->roll_damping : berth ? berth->roll_damping_ratio : 0;
+    if (zeta > 0) {
+        double k = m->stiffness[21], mass = m->mass[21];
+        if (!(k > 0) || !(mass > 0)) {
+            moor_model_free(m);
+            return hk_fail(err, HK_EINVAL, "%s: roll damping as a fraction of critical needs "
+                           "positive roll stiffness and inertia (C44 %g, M44 + A44 %g)", label,
+                           k, mass);
+        }
+        m->damping[21] += zeta * 2 * sqrt(mass * k);
     }
     return HK_OK;
 }

@@ -84,13 +84,17 @@ typedef struct moor_berth {
     int equilibrium;                   /* 1: Newton equilibrium before the run */
     double springs[36];                /* extra linear stiffness [6][6] */
     double damping[36];                /* extra linear damping [6][6] */
+    double roll_damping_ratio;         /* extra roll damping, fraction of critical */
+    double constant_force[6];          /* wind/current: N, N m about the reference */
+    int radiation;                     /* MOOR_RADIATION_*, or -1: not given */
     size_t nlines, nfenders;
     moor_line *lines;                  /* owned [nlines] */
     moor_fender *fenders;              /* owned [nfenders] */
 } moor_berth;
 
 /* Defaults: dt 0.1 s, duration 0 (must be set), ramp 0, equilibrium on,
- * no springs, damping, lines or fenders. */
+ * no springs, damping, roll damping, constant force, lines or fenders;
+ * radiation -1 (the run's default). */
 void moor_berth_init(moor_berth *b);
 void moor_berth_free(moor_berth *b);
 /* Reads a YAML berth file (moor.md lists the keys).  Unknown keys, missing
@@ -123,13 +127,36 @@ double moor_berth_retension(moor_berth *b, const double ref[3], const double x[6
 
 /* ---- the model ----------------------------------------------------------- */
 
+/* How the radiation memory is computed (moor.md, "Radiation"). */
+enum moor_radiation {
+    MOOR_RADIATION_L = 0,     /* int L(tau) x''(t - tau): irf/L, stored accelerations */
+    MOOR_RADIATION_K = 1,     /* int K(tau) x'(t - tau): irf/K, stored velocities */
+    MOOR_RADIATION_SS = 2     /* state space: irf/ss_order, ss_a, ss_b, ss_c */
+};
+
+/* Parses "L", "K" or "state-space"; -1 for anything else. */
+int moor_radiation_parse(const char *s);
+/* "L", "K", "state-space". */
+const char *moor_radiation_name(int radiation);
+
 typedef struct moor_model {
     double mass[36];          /* M + A_inf [6][6] */
     double stiffness[36];     /* C (hydrostatics + springs) [6][6] */
     double damping[36];       /* B_e [6][6] */
     double reference[3];      /* body/reference, m */
+    double cog[3];            /* body/cog, m (the reference point without it) */
+    int has_cog;              /* 1: cog from body/cog */
+    double constant_force[6]; /* berth's constant wind/current load */
+    int radiation;            /* MOOR_RADIATION_* in use */
     size_t nk;                /* kernel samples at k dt, k = 0 .. nk-1 */
-    double *kernel;           /* owned [nk][6][6], irf/L resampled at the run's dt */
+    double *kernel;           /* owned [nk][6][6], irf/L or irf/K resampled at the run's dt */
+    double *kernel_rev;       /* owned [6][6][nk-1]: w_k kernel_k in reverse time order
+                                 (k = nk-1 .. 1), the layout the convolution reads */
+    size_t nss;               /* state-space states in all (MOOR_RADIATION_SS) */
+    int ss_order[36];         /* order per entry i, j (0: none) */
+    size_t ss_offset[36];     /* first state of entry i, j */
+    double *ss_a, *ss_b, *ss_c;  /* owned: per entry [order][order], [order], [order],
+                                    packed one after the other */
     size_t nwaves;
     double *omega, *amplitude, *phase;   /* owned [nwaves] */
     double *excitation;       /* owned [nwaves][6] c128 interleaved, or NULL */
@@ -148,15 +175,22 @@ typedef struct moor_options {
     int calm;                    /* 1: no waves (free decay) */
     int has_seed;                /* 1: redraw the phases from seed */
     uint64_t seed;
+    int radiation;               /* MOOR_RADIATION_* (default L) */
+    double roll_damping;         /* < 0: the berth file's; else a fraction of critical */
+    int force_histories;         /* 1: keep X1 and X2 at the samples */
 } moor_options;
 
 void moor_options_init(moor_options *o);
 
 /* Builds the model from a stream's records (borrowed): body/mass_matrix,
- * hydro/added_mass_inf, hydro/stiffness, body/reference, irf/time and
- * irf/L (optional: no radiation memory without them), waves/... with
- * hydro/excitation (optional: calm water), qtf/diagonal (when
- * second_order).  berth (borrowed) adds springs, damping, lines, fenders. */
+ * hydro/added_mass_inf, hydro/stiffness, body/reference, body/cog
+ * (optional), irf/time and irf/L (irf/K with MOOR_RADIATION_K, irf/ss_*
+ * with MOOR_RADIATION_SS; optional for L: no radiation memory without
+ * them), waves/... with hydro/excitation (optional: calm water),
+ * qtf/diagonal (when second_order).  berth (borrowed) adds springs,
+ * damping, the roll damping as a fraction of critical
+ * 2 sqrt((M44 + A44inf) C44) (C with the springs), the constant force,
+ * lines, fenders. */
 int moor_model_load(moor_model *m, const hdb_set *in, const char *label,
                     const moor_berth *berth, const moor_options *opt, hk_error *err);
 
@@ -171,7 +205,10 @@ int moor_excitation_at(const hdb_set *in, const char *label, double w, double he
 typedef struct moor_result {
     size_t nt, nlines, nfenders;
     double *time;             /* owned [nt] */
-    double *motion;           /* owned [nt][6] */
+    double *motion;           /* owned [nt][6], of the reference point */
+    double *motion_cog;       /* owned [nt][6], of the centre of gravity */
+    double *velocity;         /* owned [nt][6], x' of the reference point */
+    double *force1, *force2;  /* owned [nt][6] ramped X1, X2 (force_histories), or NULL */
     double *elevation;        /* owned [nt] */
     double *tension;          /* owned [nt][nlines] */
     double *fender_force;     /* owned [nt][nfenders] */
@@ -192,12 +229,20 @@ void moor_result_free(moor_result *r);
 int moor_equilibrium(const moor_model *m, int pretension_here, double x[6], double *residual,
                      int *iterations, hk_error *err);
 
+/* Motion of the point p (earth coordinates at rest) for the
+ * reference-point motion x: translation P(x) - p with the exact rotation,
+ * the same angles. */
+void moor_point_motion(const double ref[3], const double x[6], const double p[3],
+                       double out[6]);
+
 /* Integrates from t = 0 (x = start, x' = 0, no history) to duration. */
 int moor_run(const moor_model *m, const moor_options *opt, const double start[6],
              moor_result *res, hk_error *err);
 
-/* Puts ts/time, ts/motion, ts/wave_elevation, ts/line_tension,
- * ts/fender_force and moor/equilibrium into out (records owned by out). */
+/* Puts ts/time, ts/motion (the CoG), ts/motion_reference, ts/wave_elevation,
+ * ts/line_tension, ts/fender_force, ts/force_first_order and
+ * ts/force_second_order (force_histories), moor/equilibrium into out
+ * (records owned by out). */
 int moor_result_records(const moor_result *r, const moor_model *m, const moor_options *opt,
                         hdb_set *out, hk_error *err);
 

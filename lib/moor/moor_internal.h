@@ -14,6 +14,9 @@ double moor_ramp(double t, double ramp);
 double moor_elevation(const moor_model *m, double t);
 /* X1 + X2 at time t, unramped. */
 void moor_wave_load(const moor_model *m, int second_order, double t, double f[6]);
+/* X1 and X2 apart, unramped. */
+void moor_wave_parts(const moor_model *m, int second_order, double t, double f1[6],
+                     double f2[6]);
 /* In-place LU of a 6 x 6 row-major matrix; -1 when singular. */
 int moor_lu(double A[36], int piv[6]);
 void moor_lu_solve(const double LU[36], const int piv[6], double b[6]);

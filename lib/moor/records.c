@@ -59,6 +59,45 @@ static int run_attrs(hdb_set *out, const moor_options *opt, hk_error *err)
     if (!rc)
         rc = hdb_record_set_attr(hdb_set_find(out, "ts/motion"), "second_order",
                                  opt->second_order ? "yes" : "no", err);
+    if (!rc)
+        rc = hdb_record_set_attr(hdb_set_find(out, "ts/motion"), "radiation",
+                                 moor_radiation_name(opt->radiation), err);
+    return rc;
+}
+
+/* "x y z" of a point as an attribute. */
+static int set_point(hdb_set *out, const char *name, const char *key, const double p[3],
+                     hk_error *err)
+{
+    char buf[96];
+    snprintf(buf, sizeof buf, "%.17g %.17g %.17g", p[0], p[1], p[2]);
+    return hdb_record_set_attr(hdb_set_find(out, name), key, buf, err);
+}
+
+static int motion_records(const moor_result *r, const moor_model *m, hdb_set *out,
+                          hk_error *err)
+{
+    uint64_t d2[2] = {r->nt, 6};
+    int rc = put_array(out, "ts/motion", 2, d2, r->motion_cog, "m, m, m, rad, rad, rad",
+                       "motions of the centre of gravity (absolute: the equilibrium included)",
+                       err);
+    if (!rc)
+        rc = set_point(out, "ts/motion", "point", m->cog, err);
+    if (!rc)
+        rc = hdb_record_set_attr(hdb_set_find(out, "ts/motion"), "point_from",
+                                 m->has_cog ? "body/cog" : "body/reference", err);
+    if (!rc)
+        rc = put_array(out, "ts/motion_reference", 2, d2, r->motion, "m, m, m, rad, rad, rad",
+                       "motions of the reference point body/reference (absolute)", err);
+    if (!rc)
+        rc = set_point(out, "ts/motion_reference", "point", m->reference, err);
+    if (!rc && r->force1)
+        rc = put_array(out, "ts/force_first_order", 2, d2, r->force1, "N, N, N, N m, N m, N m",
+                       "first-order wave load X1 about the reference point, ramped", err);
+    if (!rc && r->force1)
+        rc = put_array(out, "ts/force_second_order", 2, d2, r->force2,
+                       "N, N, N, N m, N m, N m",
+                       "second-order (mean and slow-drift) wave load X2, ramped", err);
     return rc;
 }
 
@@ -150,12 +189,10 @@ static int all_stats(hdb_set *out, const moor_options *opt, hk_error *err)
 int moor_result_records(const moor_result *r, const moor_model *m, const moor_options *opt,
                         hdb_set *out, hk_error *err)
 {
-    uint64_t d1[1] = {r->nt}, d2[2] = {r->nt, 6};
+    uint64_t d1[1] = {r->nt};
     int rc = put_array(out, "ts/time", 1, d1, r->time, "s", "sample times", err);
     if (!rc)
-        rc = put_array(out, "ts/motion", 2, d2, r->motion, "m, m, m, rad, rad, rad",
-                       "motions of the reference point (absolute: the equilibrium included)",
-                       err);
+        rc = motion_records(r, m, out, err);
     if (!rc)
         rc = put_array(out, "ts/wave_elevation", 1, d1, r->elevation, "m",
                        "incident-wave elevation at the origin, ramped", err);

@@ -2,6 +2,7 @@
  * radiation memory as a trapezoid sum over the stored accelerations
  * (share/doc/moor.md, "Time stepping"). */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -24,22 +25,33 @@ double moor_elevation(const moor_model *m, double t)
     return eta;
 }
 
-/* X1 + X2 (unramped) at time t into f[6]. */
-void moor_wave_load(const moor_model *m, int second_order, double t, double f[6])
+/* X1 and X2 (unramped) at time t into f1[6], f2[6]. */
+void moor_wave_parts(const moor_model *m, int second_order, double t, double f1[6],
+                     double f2[6])
 {
-    memset(f, 0, 6 * sizeof *f);
+    memset(f1, 0, 6 * sizeof *f1);
+    memset(f2, 0, 6 * sizeof *f2);
     if (m->excitation) {
         for (size_t i = 0; i < m->nwaves; i++) {
             double th = m->omega[i] * t + m->phase[i], c = cos(th), s = sin(th);
             const double *X = m->excitation + 12 * i;
             for (int j = 0; j < 6; j++)
-                f[j] += m->amplitude[i] * (X[2 * j] * c - X[2 * j + 1] * s);
+                f1[j] += m->amplitude[i] * (X[2 * j] * c - X[2 * j + 1] * s);
         }
     }
     if (second_order && m->drift)
         for (int j = 0; j < 6; j++)
-            f[j] += hk_slow_drift_force((hk_qtf_form)m->drift_form, m->nwaves, m->amplitude,
+            f2[j] = hk_slow_drift_force((hk_qtf_form)m->drift_form, m->nwaves, m->amplitude,
                                         m->omega, m->phase, m->drift + j, 6, t);
+}
+
+/* X1 + X2 (unramped) at time t into f[6]. */
+void moor_wave_load(const moor_model *m, int second_order, double t, double f[6])
+{
+    double f2[6];
+    moor_wave_parts(m, second_order, t, f, f2);
+    for (int j = 0; j < 6; j++)
+        f[j] += f2[j];
 }
 
 /* ---- 6 x 6 LU with partial pivoting -------------------------------------- */
@@ -93,19 +105,43 @@ typedef struct stepper {
     const moor_options *opt;
     double LU[36];
     int piv[6];
-    double *hist;     /* [nk][6] ring of accelerations a_n, slot n mod nk */
-    size_t nhist;     /* ring size (>= 1) */
+    size_t nring;     /* N = nk - 1 stored samples (0: no memory) */
+    double *ring;     /* [6][2N]: accelerations (L) or velocities (K) of the
+                         recent steps per mode, each sample at slot n mod N and
+                         again at slot n mod N + N, so that the last N samples
+                         are always contiguous, oldest first */
+    double k0[36];    /* K form: (dt/2) K(0), the current velocity's own term */
+    double *z;        /* state space: [nss] states, then stage scratch [8][nss] */
+    size_t cached[2]; /* half-step indices of the wave loads kept (SIZE_MAX: none) */
+    double wave[2][6];
 } stepper;
 
-/* The static and quasi-static loads at motion x, velocity v, time t. */
-static void applied_load(const stepper *s, double t, const double x[6], const double v[6],
+/* The ramped wave load at t = k dt/2: the RK stages need it at three
+ * half steps per step, two of them shared (the mid stages; the last
+ * stage and the next step's first), so the last two are kept. */
+static const double *wave_at(stepper *s, size_t k)
+{
+    for (int c = 0; c < 2; c++)
+        if (s->cached[c] == k)
+            return s->wave[c];
+    int c = s->cached[0] == SIZE_MAX || (s->cached[1] != SIZE_MAX && s->cached[0] < s->cached[1])
+                ? 0 : 1;
+    double t = (double)k * (0.5 * s->opt->dt), r = moor_ramp(t, s->opt->ramp);
+    moor_wave_load(s->m, s->opt->second_order, t, s->wave[c]);
+    for (int i = 0; i < 6; i++)
+        s->wave[c][i] *= r;
+    s->cached[c] = k;
+    return s->wave[c];
+}
+
+/* The static and quasi-static loads at motion x, velocity v, half step k. */
+static void applied_load(stepper *s, size_t k, const double x[6], const double v[6],
                          double f[6])
 {
     const moor_model *m = s->m;
-    moor_wave_load(m, s->opt->second_order, t, f);
-    double r = moor_ramp(t, s->opt->ramp);
+    const double *w = wave_at(s, k);
     for (int i = 0; i < 6; i++)
-        f[i] *= r;
+        f[i] = w[i] + m->constant_force[i];
     if (m->berth)
         moor_berth_loads(m->berth, m->reference, x, f, NULL, NULL);
     for (int i = 0; i < 6; i++)
@@ -113,73 +149,157 @@ static void applied_load(const stepper *s, double t, const double x[6], const do
             f[i] -= m->stiffness[6 * i + j] * x[j] + m->damping[6 * i + j] * v[j];
 }
 
-/* a = (M + A_inf)^-1 (F(t, x, v) - mu). */
-static void acceleration(const stepper *s, double t, const double x[6], const double v[6],
-                         const double mu[6], double a[6])
-{
-    applied_load(s, t, x, v, a);
-    for (int i = 0; i < 6; i++)
-        a[i] -= mu[i];
-    moor_lu_solve(s->LU, s->piv, a);
-}
-
-/* mu(t_{n+1}) = sum_{k=1}^{nk-1} w_k L(k dt) a_{n+1-k}, trapezoid weights
- * (dt, ..., dt, dt/2); the k = 0 term vanishes (L(0) = 0), accelerations
- * before t = 0 are zero.  Needs a_n stored. */
-static void memory_next(const stepper *s, size_t n, double mu[6])
+/* The radiation force of a stage: the memory of the stored samples mu,
+ * plus (K form) the stage velocity's own trapezoid term, or (state space)
+ * C z of the stage's states. */
+static void radiation(const stepper *s, const double mu[6], const double v[6],
+                      const double *z, double out[6])
 {
     const moor_model *m = s->m;
-    double dt = s->opt->dt;
-    memset(mu, 0, 6 * sizeof *mu);
-    for (size_t k = 1; k < m->nk && k <= n + 1; k++) {
-        double w = k + 1 == m->nk ? 0.5 * dt : dt;
-        const double *L = m->kernel + 36 * k;
-        const double *a = s->hist + 6 * ((n + 1 - k) % s->nhist);
-        for (int i = 0; i < 6; i++) {
-            double acc = 0;
+    memcpy(out, mu, 6 * sizeof *out);
+    if (m->radiation == MOOR_RADIATION_K && s->nring)
+        for (int i = 0; i < 6; i++)
             for (int j = 0; j < 6; j++)
-                acc += L[6 * i + j] * a[j];
-            mu[i] += w * acc;
+                out[i] += s->k0[6 * i + j] * v[j];
+    if (m->radiation == MOOR_RADIATION_SS) {
+        for (int i = 0; i < 6; i++) {
+            out[i] = 0;
+            for (int j = 0; j < 6; j++) {
+                int e = 6 * i + j;
+                const double *c = m->ss_c + m->ss_offset[e], *ze = z + m->ss_offset[e];
+                for (int p = 0; p < m->ss_order[e]; p++)
+                    out[i] += c[p] * ze[p];
+            }
         }
     }
 }
 
-static void axpy(double *out, const double *x, double h, const double *d)
+/* a = (M + A_inf)^-1 (F(t, x, v) - radiation) at t = k dt/2. */
+static void acceleration(stepper *s, size_t k, const double x[6], const double v[6],
+                         const double mu[6], const double *z, double a[6])
 {
+    double rad[6];
+    applied_load(s, k, x, v, a);
+    radiation(s, mu, v, z, rad);
     for (int i = 0; i < 6; i++)
+        a[i] -= rad[i];
+    moor_lu_solve(s->LU, s->piv, a);
+}
+
+/* z' = a z + b v_j per entry i, j of the state-space model. */
+static void ss_derivative(const moor_model *m, const double *z, const double v[6], double *dz)
+{
+    const double *A = m->ss_a;
+    for (int e = 0; e < 36; e++) {
+        int o = m->ss_order[e];
+        size_t off = m->ss_offset[e];
+        for (int p = 0; p < o; p++, A += o) {
+            double acc = m->ss_b[off + (size_t)p] * v[e % 6];
+            for (int q = 0; q < o; q++)
+                acc += A[q] * z[off + (size_t)q];
+            dz[off + (size_t)p] = acc;
+        }
+    }
+}
+
+/* sum_i a_i b_i with four partial sums (vectorisable without reassociation). */
+static double dot(const double *restrict a, const double *restrict b, size_t n)
+{
+    double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        s0 += a[i] * b[i];
+        s1 += a[i + 1] * b[i + 1];
+        s2 += a[i + 2] * b[i + 2];
+        s3 += a[i + 3] * b[i + 3];
+    }
+    for (; i < n; i++)
+        s0 += a[i] * b[i];
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* Stores sample y (a_n or v_n) of step n in the ring. */
+static void ring_store(stepper *s, size_t n, const double y[6])
+{
+    size_t N = s->nring, q = n % N;
+    for (int j = 0; j < 6; j++)
+        s->ring[2 * N * (size_t)j + q] = s->ring[2 * N * (size_t)j + q + N] = y[j];
+}
+
+/* mu_{n+1} = sum_{k=1}^{nk-1} w_k G(k dt) y_{n+1-k}, G = L (y = a) or K
+ * (y = v), trapezoid weights (dt, ..., dt, dt/2); the k = 0 term is left
+ * out (L(0) = 0; the K form adds it per stage); samples before t = 0 are
+ * zero.  Needs y_n stored. */
+static void memory_next(const stepper *s, size_t n, double mu[6])
+{
+    size_t N = s->nring, q = n % N;
+    const double *kr = s->m->kernel_rev;
+    for (int i = 0; i < 6; i++) {
+        mu[i] = 0;
+        for (int j = 0; j < 6; j++)
+            mu[i] += dot(kr + N * (size_t)(6 * i + j), s->ring + 2 * N * (size_t)j + q + 1, N);
+    }
+}
+
+static void axpy(double *out, const double *x, double h, const double *d, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
         out[i] = x[i] + h * d[i];
 }
 
-/* One RK4 step from (t_n, x, v) with mu_n in mu; leaves mu_{n+1} in mu. */
+/* One RK4 step from (t_n, x, v) with mu_n in mu; leaves mu_{n+1} in mu.
+ * State space: the states z (s->z) are integrated with x and v. */
 static void rk4_step(stepper *s, size_t n, double x[6], double v[6], double mu[6])
 {
-    double dt = s->opt->dt, t = (double)n * dt;
+    double dt = s->opt->dt;
+    size_t k = 2 * n;
     double a1[6], a2[6], a3[6], a4[6], x2[6], v2[6], x3[6], v3[6], x4[6], v4[6];
-    double mu1[6], mid[6];
-    acceleration(s, t, x, v, mu, a1);
-    memcpy(s->hist + 6 * (n % s->nhist), a1, sizeof a1);
-    memory_next(s, n, mu1);
+    double mu1[6] = {0}, mid[6];
+    size_t nz = s->m->radiation == MOOR_RADIATION_SS ? s->m->nss : 0;
+    double *z = s->z, *z2 = z + nz, *z3 = z2 + nz, *z4 = z3 + nz, *d1 = z4 + nz,
+           *d2 = d1 + nz, *d3 = d2 + nz, *d4 = d3 + nz;
+    if (s->nring && s->m->radiation == MOOR_RADIATION_K)
+        ring_store(s, n, v);
+    acceleration(s, k, x, v, mu, z, a1);
+    if (s->nring && s->m->radiation == MOOR_RADIATION_L)
+        ring_store(s, n, a1);
+    if (s->nring)
+        memory_next(s, n, mu1);
     for (int i = 0; i < 6; i++)
         mid[i] = 0.5 * (mu[i] + mu1[i]);
-    axpy(x2, x, 0.5 * dt, v);
-    axpy(v2, v, 0.5 * dt, a1);
-    acceleration(s, t + 0.5 * dt, x2, v2, mid, a2);
-    axpy(x3, x, 0.5 * dt, v2);
-    axpy(v3, v, 0.5 * dt, a2);
-    acceleration(s, t + 0.5 * dt, x3, v3, mid, a3);
-    axpy(x4, x, dt, v3);
-    axpy(v4, v, dt, a3);
-    acceleration(s, t + dt, x4, v4, mu1, a4);
+    if (nz)
+        ss_derivative(s->m, z, v, d1);
+    axpy(x2, x, 0.5 * dt, v, 6);
+    axpy(v2, v, 0.5 * dt, a1, 6);
+    axpy(z2, z, 0.5 * dt, d1, nz);
+    acceleration(s, k + 1, x2, v2, mid, z2, a2);
+    if (nz)
+        ss_derivative(s->m, z2, v2, d2);
+    axpy(x3, x, 0.5 * dt, v2, 6);
+    axpy(v3, v, 0.5 * dt, a2, 6);
+    axpy(z3, z, 0.5 * dt, d2, nz);
+    acceleration(s, k + 1, x3, v3, mid, z3, a3);
+    if (nz)
+        ss_derivative(s->m, z3, v3, d3);
+    axpy(x4, x, dt, v3, 6);
+    axpy(v4, v, dt, a3, 6);
+    axpy(z4, z, dt, d3, nz);
+    acceleration(s, k + 2, x4, v4, mu1, z4, a4);
+    if (nz)
+        ss_derivative(s->m, z4, v4, d4);
     for (int i = 0; i < 6; i++) {
         x[i] += dt / 6 * (v[i] + 2 * v2[i] + 2 * v3[i] + v4[i]);
         v[i] += dt / 6 * (a1[i] + 2 * a2[i] + 2 * a3[i] + a4[i]);
         mu[i] = mu1[i];
     }
+    for (size_t i = 0; i < nz; i++)
+        z[i] += dt / 6 * (d1[i] + 2 * d2[i] + 2 * d3[i] + d4[i]);
 }
 
 /* ---- the run ---------------------------------------------------------------- */
 
-static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, hk_error *err)
+static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, int forces,
+                        hk_error *err)
 {
     memset(r, 0, sizeof *r);
     r->nt = nt;
@@ -187,10 +307,19 @@ static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, hk_erro
     r->nfenders = nf;
     r->time = malloc(nt * sizeof *r->time);
     r->motion = malloc(6 * nt * sizeof *r->motion);
+    r->motion_cog = malloc(6 * nt * sizeof *r->motion_cog);
+    r->velocity = malloc(6 * nt * sizeof *r->velocity);
     r->elevation = malloc(nt * sizeof *r->elevation);
     r->tension = malloc((nl ? nl : 1) * nt * sizeof *r->tension);
     r->fender_force = malloc((nf ? nf : 1) * nt * sizeof *r->fender_force);
-    if (!r->time || !r->motion || !r->elevation || !r->tension || !r->fender_force) {
+    int ok = r->time && r->motion && r->motion_cog && r->velocity && r->elevation && r->tension &&
+             r->fender_force;
+    if (ok && forces) {
+        r->force1 = malloc(6 * nt * sizeof *r->force1);
+        r->force2 = malloc(6 * nt * sizeof *r->force2);
+        ok = r->force1 && r->force2;
+    }
+    if (!ok) {
         moor_result_free(r);
         return hk_fail(err, HK_ENOMEM, "out of memory for %zu time steps", nt);
     }
@@ -201,25 +330,71 @@ void moor_result_free(moor_result *r)
 {
     free(r->time);
     free(r->motion);
+    free(r->motion_cog);
+    free(r->velocity);
     free(r->elevation);
     free(r->tension);
     free(r->fender_force);
-    r->time = r->motion = r->elevation = r->tension = r->fender_force = NULL;
+    free(r->force1);
+    free(r->force2);
+    r->time = r->motion = r->motion_cog = r->velocity = r->elevation = r->tension = r->fender_force = NULL;
+    r->force1 = r->force2 = NULL;
 }
 
-static void sample(const moor_model *m, double ramp, moor_result *r, size_t n, double t,
-                   const double x[6])
+void moor_point_motion(const double ref[3], const double x[6], const double p[3],
+                       double out[6])
+{
+    double R[9], d[3] = {p[0] - ref[0], p[1] - ref[1], p[2] - ref[2]};
+    moor_rotation(x + 3, R);
+    for (int i = 0; i < 3; i++) {
+        out[i] = x[i] + R[3 * i] * d[0] + R[3 * i + 1] * d[1] + R[3 * i + 2] * d[2] - d[i];
+        out[i + 3] = x[i + 3];
+    }
+}
+
+static void sample(const moor_model *m, const moor_options *opt, moor_result *r, size_t n,
+                   double t, const double x[6], const double v[6])
 {
     r->time[n] = t;
+    memcpy(r->velocity + 6 * n, v, 6 * sizeof *v);
     memcpy(r->motion + 6 * n, x, 6 * sizeof *x);
+    moor_point_motion(m->reference, x, m->cog, r->motion_cog + 6 * n);
+    double ramp = moor_ramp(t, opt->ramp);
     r->elevation[n] = 0;
     if (m->nwaves)
-        r->elevation[n] = moor_ramp(t, ramp) * moor_elevation(m, t);
+        r->elevation[n] = ramp * moor_elevation(m, t);
+    if (r->force1) {
+        double *f1 = r->force1 + 6 * n, *f2 = r->force2 + 6 * n;
+        moor_wave_parts(m, opt->second_order, t, f1, f2);
+        for (int i = 0; i < 6; i++) {
+            f1[i] *= ramp;
+            f2[i] *= ramp;
+        }
+    }
     if (m->berth) {
         double f[6] = {0};
         moor_berth_loads(m->berth, m->reference, x, f, r->tension + r->nlines * n,
                          r->fender_force + r->nfenders * n);
     }
+}
+
+/* The ring of the convolution, K(0), the state-space states. */
+static int stepper_alloc(stepper *s, const moor_model *m, hk_error *err)
+{
+    if (m->radiation != MOOR_RADIATION_SS && m->nk > 1 && m->kernel_rev) {
+        s->nring = m->nk - 1;
+        s->ring = calloc(12 * s->nring, sizeof *s->ring);
+        if (!s->ring)
+            return hk_fail(err, HK_ENOMEM, "out of memory for the radiation history");
+        for (int e = 0; e < 36; e++)
+            s->k0[e] = 0.5 * s->opt->dt * m->kernel[e];
+    }
+    if (m->radiation == MOOR_RADIATION_SS) {
+        s->z = calloc(9 * (m->nss ? m->nss : 1), sizeof *s->z);
+        if (!s->z)
+            return hk_fail(err, HK_ENOMEM, "out of memory for the state-space states");
+    }
+    return HK_OK;
 }
 
 static int check_options(const moor_options *opt, hk_error *err)
@@ -242,29 +417,29 @@ int moor_run(const moor_model *m, const moor_options *opt, const double start[6]
     int rc = check_options(opt, err);
     if (rc)
         return rc;
-    stepper s = {.m = m, .opt = opt};
+    stepper s = {.m = m, .opt = opt, .cached = {SIZE_MAX, SIZE_MAX}};
     memcpy(s.LU, m->mass, sizeof s.LU);
     if (moor_lu(s.LU, s.piv))
         return hk_fail(err, HK_EINVAL, "the mass matrix M + A_inf is singular");
     size_t nt = (size_t)floor(opt->duration / opt->dt + 1e-9) + 1;
-    s.nhist = m->nk > 0 ? m->nk : 1;
-    s.hist = calloc(6 * s.nhist, sizeof *s.hist);
-    if (!s.hist)
-        return hk_fail(err, HK_ENOMEM, "out of memory for the acceleration history");
-    rc = result_alloc(res, nt, m->berth ? m->berth->nlines : 0,
-                      m->berth ? m->berth->nfenders : 0, err);
+    rc = stepper_alloc(&s, m, err);
+    if (!rc)
+        rc = result_alloc(res, nt, m->berth ? m->berth->nlines : 0,
+                          m->berth ? m->berth->nfenders : 0, opt->force_histories, err);
     if (rc) {
-        free(s.hist);
+        free(s.ring);
+        free(s.z);
         return rc;
     }
     double x[6], v[6] = {0}, mu[6] = {0};
     memcpy(x, start, sizeof x);
     for (size_t n = 0; n < nt; n++) {
-        sample(m, opt->ramp, res, n, (double)n * opt->dt, x);
+        sample(m, opt, res, n, (double)n * opt->dt, x, v);
         if (n + 1 < nt)
             rk4_step(&s, n, x, v, mu);
     }
-    free(s.hist);
+    free(s.ring);
+    free(s.z);
     for (size_t i = 0; i < 6 * nt; i++)
         if (!isfinite(res->motion[i])) {
             size_t n = i / 6;

@@ -20,6 +20,16 @@ run:
   duration: 2200     # s (published)
   ramp: 100          # s, cosine ramp of the wave loads (published)
   equilibrium: true  # start from the static equilibrium (Newton)
+  radiation: L       # radiation memory: L (irf/L, default), K (irf/K) or
+                     # state-space (the irf/ss_* records of irf --state-space)
+
+# Optional, not used in the study (shown with their defaults):
+# extra_roll_damping: 0      # extra linear roll damping, fraction of critical
+#                            # 2 sqrt((M44 + A44inf) C44); e.g. 0.05
+# constant_force: [0, 0, 0, 0, 0, 0]   # wind/current: N, N, N, N m, N m, N m
+#                            # about the reference point, earth axes
+# springs: {sway: 0}         # extra linear stiffness: surge .. yaw or matrix
+# damping: {roll: 0}         # extra linear damping: surge .. yaw or matrix
 
 lines:
   # Four lines bow to stern, all with the same curve; pretension 20 t at

@@ -66,13 +66,25 @@ cmp -s <("$HDB" cat n2.hdb ts/motion) <("$HDB" cat out.hdb ts/motion) && fail "-
 # 6b. stats/ records, --summary, --decay
 "$HDB" ls out.hdb | grep -q '^stats/motion  *f64  \[6\]\[6\]' || fail "no stats/motion"
 "$MOORSTEP" --summary -q --berth "$DATA/moor/short.yaml" in.hdb 2>sum.err >/dev/null || fail "--summary"
-grep -q '^moorstep: motion *surge *max' sum.err || fail "--summary output: $(cat sum.err)"
+grep -q '^moorstep: motion *surge *m *max' sum.err || fail "--summary output: $(cat sum.err)"
 "$MOORSTEP" --berth "$DATA/moor/short.yaml" --decay sway=0.3 --duration 300 in.hdb \
     >decay.hdb 2>decay.err || fail "--decay: $(cat decay.err)"
 grep -q '^moorstep: free decay in sway from 0.3: period' decay.err || fail "--decay report: $(cat decay.err)"
 "$HDB" ls decay.hdb | grep -q '^decay/result  *f64  \[3\]' || fail "no decay/result"
 "$MOORSTEP" --berth x.yaml --decay bogus=1 in.hdb >/dev/null 2>u.err; rc=$?
 [ $rc = 2 ] || fail "--decay bogus: exit $rc"
+
+# 6c. the CoG motion, the reference motion, --forces, --radiation K, --roll-damping
+"$HDB" ls out.hdb | grep -q '^ts/motion_reference  *f64  \[2001\]\[6\]' || fail "no ts/motion_reference"
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --forces --radiation K --roll-damping 0.05 \
+    --duration 50 in.hdb >k.hdb 2>k.err || fail "--forces --radiation K: $(cat k.err)"
+for r in ts/force_first_order ts/force_second_order; do
+    "$HDB" ls k.hdb | grep -q "^$r  *f64  \[501\]\[6\]" || fail "no $r"
+done
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --radiation bogus in.hdb >/dev/null 2>u.err; rc=$?
+[ $rc = 2 ] || fail "--radiation bogus: exit $rc"
+"$MOORSTEP" -q --berth "$DATA/moor/short.yaml" --radiation state-space in.hdb >/dev/null 2>ss.err; rc=$?
+[ $rc = 1 ] || fail "--radiation state-space without irf/ss_*: exit $rc"
 
 # 7. errors: exit 1, file:line:column, no output file
 "$MOORSTEP" --berth "$DATA/moor/bad-key.yaml" in.hdb -o bad.hdb 2>bad.err; rc=$?
