@@ -63,7 +63,7 @@ endif()
 # ---- install -------------------------------------------------------------------
 install(DIRECTORY share/man/ DESTINATION ${CMAKE_INSTALL_MANDIR})
 install(DIRECTORY share/doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY share/python share/data share/deps share/validation
+install(DIRECTORY share/python share/data share/deps share/validation share/berth
         DESTINATION ${CMAKE_INSTALL_DATADIR}/hydrokit OPTIONAL)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

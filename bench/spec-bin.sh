@@ -37,7 +37,7 @@ best() {
 }
 ms() { awk -v n="$1" 'BEGIN { printf "%.1f ms", n / 1e6 }'; }
 
-sb="$build/tools/spec-bin --spectrum jonswap --hs 2.6 --tp 10 --bins 10000 --range 0.2:2.5 --heading 180 -q"
+sb="$build/tools/spec-bin --new --spectrum jonswap --hs 2.6 --tp 10 --bins 10000 --range 0.2:2.5 --heading 180 -q"
 $sb -o "$tmp/w.hdb"
 t_sb=$(best $sb -o "$tmp/w.hdb")
 t_ee=$(best $sb --equal-energy -o "$tmp/e.hdb")

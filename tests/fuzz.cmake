@@ -28,10 +28,10 @@ endfunction()
 
 hk_fuzz_target(fuzz_hdb fuzz_hdb.c LIBS hk_hdb)
 
-# One WAMIT target per parser; the extension picks it.  .2 shares the .3
-# parser, .7 and .8 share the .9 one.
+# One WAMIT target per file type; the extension picks the parser (.2 shares
+# the .3 one and .7 and .8 the .9 one, but .8 keeps modes 1, 2, 6 only).
 if(TARGET hk_wamit)
-  foreach(ext IN ITEMS 1 3 4 9 hst 12d 12s out frc pot cfg)
+  foreach(ext IN ITEMS 1 2 3 4 7 8 9 hst 12d 12s out frc pot cfg)
     hk_fuzz_target(fuzz_wamit_${ext} fuzz_wamit.c
                    DEFINES "FUZZ_EXT=\".${ext}\"" LIBS hk_wamit hk_hdb)
   endforeach()

@@ -17,7 +17,7 @@ static const char usage_text[] =
     "spectrum/NAME, spectrum_moments/NAME and ts_stats/NAME are added for each ts/NAME.\n"
     "\n"
     "Options:\n"
-    "  -o FILE            write to FILE (atomically) instead of stdout\n"
+    "  -o, --output FILE  write to FILE (atomically) instead of stdout\n"
     "      --segment N    samples per segment, >= 2 (default 2048)\n"
     "      --overlap F    overlap of consecutive segments, fraction in [0, 1)\n"
     "                     (default 0.5; floor(F N) samples)\n"
