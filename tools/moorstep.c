@@ -378,6 +378,11 @@ static int simulate(const hk_tool *tool, const args *a, moor_berth *b, hdb_set *
         r.newton_iterations = it;
         rc = moor_result_records(&r, &m, &opt, set, err);
     }
+    for (size_t i = 0; !rc && i < r.nlines; i++)
+        if (r.line_broken[i])
+            fprintf(stderr, "%s: line '%s' broke at t = %g s (breaking load %g N)%s\n",
+                    tool->name, b->lines[i].name, r.break_time[i], b->lines[i].breaking_load,
+                    b->lines[i].release_on_break ? ", released" : "");
     if (!rc && a->decay_mode >= 0)
         rc = decay_record(tool, a, &r, start, set, err);
     if (!rc && !a->quiet)

@@ -307,7 +307,8 @@ static int read_curve(const ctx *c, struct fy_node *n, const char *what, const c
 static int read_line(const ctx *c, struct fy_node *n, moor_line *l)
 {
     static const char *const keys[] = {"name", "ship", "shore", "pretension", "length",
-                                       "stiffness", "curve", NULL};
+                                       "stiffness", "curve", "breaking_load",
+                                       "release_on_break", NULL};
     struct fy_node *v;
     int rc = check_keys(c, n, "line", keys);
     if (!rc)
@@ -331,6 +332,12 @@ static int read_line(const ctx *c, struct fy_node *n, moor_line *l)
         rc = get_positive(c, p, "pretension", &l->pretension);
     if (!rc && len)
         rc = get_positive(c, len, "length", &l->length0);
+    if (!rc && (v = child(n, "breaking_load")))
+        rc = get_positive(c, v, "breaking_load", &l->breaking_load);
+    if (!rc && (v = child(n, "release_on_break")))
+        rc = get_bool(c, v, "release_on_break", &l->release_on_break);
+    if (!rc && l->release_on_break && !(l->breaking_load > 0))
+        rc = fail_at(c, v, "line '%s': 'release_on_break' needs a 'breaking_load'", l->name);
     double d = hypot(hypot(l->shore[0] - l->ship[0], l->shore[1] - l->ship[1]),
                      l->shore[2] - l->ship[2]);
     if (!rc && !(d > 1e-3))
@@ -347,7 +354,8 @@ static int read_line(const ctx *c, struct fy_node *n, moor_line *l)
 static int read_fender(const ctx *c, struct fy_node *n, moor_fender *f)
 {
     static const char *const keys[] = {"name", "contact", "face", "normal", "stiffness",
-                                       "curve", NULL};
+                                       "curve", "friction", "slip_velocity",
+                                       "vertical_sliding", "hysteresis", NULL};
     struct fy_node *v;
     int rc = check_keys(c, n, "fender", keys);
     if (!rc)
@@ -373,6 +381,29 @@ static int read_fender(const ctx *c, struct fy_node *n, moor_fender *f)
         f->normal[i] /= len;
     if (!rc)
         rc = read_curve(c, n, "fender", "compression", "force", &f->curve);
+    f->slip_velocity = MOOR_SLIP_VELOCITY;
+    if (!rc && (v = child(n, "friction"))) {
+        rc = get_number(c, v, "friction", &f->friction);
+        if (!rc && !(f->friction >= 0))
+            rc = fail_at(c, v, "'friction': must be >= 0");
+    }
+    if (!rc && (v = child(n, "slip_velocity")))
+        rc = get_positive(c, v, "slip_velocity", &f->slip_velocity);
+    if (!rc && (v = child(n, "vertical_sliding"))) {
+        size_t sl;
+        const char *s = fy_node_is_scalar(v) ? fy_node_get_scalar(v, &sl) : NULL;
+        if (s && sl == 4 && strncmp(s, "free", 4) == 0)
+            f->vertical_free = 1;
+        else if (s && sl == 8 && strncmp(s, "friction", 8) == 0)
+            f->vertical_free = 0;
+        else
+            rc = fail_at(c, v, "'vertical_sliding': expected free or friction");
+    }
+    if (!rc && (v = child(n, "hysteresis"))) {
+        rc = get_number(c, v, "hysteresis", &f->hysteresis);
+        if (!rc && !(f->hysteresis >= 0 && f->hysteresis < 1))
+            rc = fail_at(c, v, "'hysteresis': expected 0 <= h < 1");
+    }
     return rc;
 }
 

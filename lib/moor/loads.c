@@ -44,8 +44,10 @@ static void add_point_force(double f[6], const double arm[3], const double F[3])
 }
 
 static double line_load(const moor_line *l, const double R[9], const double ref[3],
-                        const double x[6], int fixed, double f[6])
+                        const double x[6], int fixed, int released, double f[6])
 {
+    if (released)
+        return 0;
     double pos[3], arm[3];
     body_point(R, ref, x, l->ship, pos, arm);
     double d[3] = {l->shore[0] - pos[0], l->shore[1] - pos[1], l->shore[2] - pos[2]};
@@ -60,18 +62,60 @@ static double line_load(const moor_line *l, const double R[9], const double ref[
     return T;
 }
 
+/* Velocity of the body point at arm: x'_1..3 + omega x arm, omega the
+ * angular velocity of R = Rz(yaw) Ry(pitch) Rx(roll) in earth axes. */
+static void point_velocity(const double x[6], const double v[6], const double arm[3],
+                           double out[3])
+{
+    double cp = cos(x[4]), sp = sin(x[4]), cy = cos(x[5]), sy = sin(x[5]);
+    double w[3] = {v[3] * cy * cp - v[4] * sy, v[3] * sy * cp + v[4] * cy, v[5] - v[3] * sp};
+    out[0] = v[0] + w[1] * arm[2] - w[2] * arm[1];
+    out[1] = v[1] + w[2] * arm[0] - w[0] * arm[2];
+    out[2] = v[2] + w[0] * arm[1] - w[1] * arm[0];
+}
+
 static double fender_load(const moor_fender *fd, const double R[9], const double ref[3],
-                          const double x[6], double f[6])
+                          const double x[6], const double *v, double f[6], double fric[3])
 {
     double pos[3], arm[3];
+    const double *n = fd->normal;
     body_point(R, ref, x, fd->contact, pos, arm);
-    double s = (pos[0] - fd->face[0]) * fd->normal[0] + (pos[1] - fd->face[1]) * fd->normal[1] +
-               (pos[2] - fd->face[2]) * fd->normal[2];
+    double s = (pos[0] - fd->face[0]) * n[0] + (pos[1] - fd->face[1]) * n[1] +
+               (pos[2] - fd->face[2]) * n[2];
     double N = moor_curve_eval(&fd->curve, -s, NULL);
-    if (N > 0) {
-        double F[3] = {N * fd->normal[0], N * fd->normal[1], N * fd->normal[2]};
-        add_point_force(f, arm, F);
+    fric[0] = fric[1] = fric[2] = 0;
+    if (!(N > 0))
+        return N;
+    double vp[3] = {0, 0, 0};
+    if (v && (fd->friction > 0 || fd->hysteresis > 0))
+        point_velocity(x, v, arm, vp);
+    double vn = vp[0] * n[0] + vp[1] * n[1] + vp[2] * n[2];
+    if (fd->hysteresis > 0 && vn > 0)   /* the ship moves away: unloading */
+        N *= 1 - fd->hysteresis;
+    double F[3] = {N * n[0], N * n[1], N * n[2]};
+    if (v && fd->friction > 0) {
+        double vt[3] = {vp[0] - vn * n[0], vp[1] - vn * n[1], vp[2] - vn * n[2]};
+        if (fd->vertical_free) {
+            /* e: the earth z projected on the face plane, unit */
+            double e[3] = {-n[2] * n[0], -n[2] * n[1], 1 - n[2] * n[2]};
+            double el = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+            if (el > 1e-12) {
+                double ve = (vt[0] * e[0] + vt[1] * e[1] + vt[2] * e[2]) / (el * el);
+                for (int i = 0; i < 3; i++)
+                    vt[i] -= ve * e[i];
+                if (n[2] == 0)
+                    vt[2] = 0;   /* exactly: e is the earth z */
+            }
+        }
+        double q = fd->friction * N /
+                   sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2] +
+                        fd->slip_velocity * fd->slip_velocity);
+        for (int i = 0; i < 3; i++) {
+            fric[i] = -q * vt[i];
+            F[i] += fric[i];
+        }
     }
+    add_point_force(f, arm, F);
     return N;
 }
 
@@ -81,21 +125,39 @@ void moor_berth_loads(const moor_berth *b, const double ref[3], const double x[6
     moor_berth_loads_fixed(b, ref, x, 0, f, tension, fender_force);
 }
 
-void moor_berth_loads_fixed(const moor_berth *b, const double ref[3], const double x[6],
-                            int fixed, double f[6], double *tension, double *fender_force)
+static void loads(const moor_berth *b, const double ref[3], const double x[6],
+                  const double *v, const unsigned char *broken, int fixed, double f[6],
+                  double *tension, double *fender_force, double *friction)
 {
     double R[9];
     moor_rotation(x + 3, R);
     for (size_t i = 0; i < b->nlines; i++) {
-        double T = line_load(&b->lines[i], R, ref, x, fixed, f);
+        int released = broken && broken[i] && b->lines[i].release_on_break;
+        double T = line_load(&b->lines[i], R, ref, x, fixed, released, f);
         if (tension)
             tension[i] = T;
     }
     for (size_t i = 0; i < b->nfenders; i++) {
-        double N = fender_load(&b->fenders[i], R, ref, x, f);
+        double fr[3];
+        double N = fender_load(&b->fenders[i], R, ref, x, v, f, fr);
         if (fender_force)
             fender_force[i] = N;
+        if (friction)
+            memcpy(friction + 3 * i, fr, sizeof fr);
     }
+}
+
+void moor_berth_loads_fixed(const moor_berth *b, const double ref[3], const double x[6],
+                            int fixed, double f[6], double *tension, double *fender_force)
+{
+    loads(b, ref, x, NULL, NULL, fixed, f, tension, fender_force, NULL);
+}
+
+void moor_berth_loads_state(const moor_berth *b, const double ref[3], const double x[6],
+                            const double v[6], const unsigned char *broken, double f[6],
+                            double *tension, double *fender_force, double *friction)
+{
+    loads(b, ref, x, v, broken, 0, f, tension, fender_force, friction);
 }
 
 double moor_berth_retension(moor_berth *b, const double ref[3], const double x[6])

@@ -68,6 +68,9 @@ typedef struct moor_line {
                              equilibrium with moor_berth_retension) */
     double length0;       /* unstretched length, m (from pretension or given) */
     moor_curve curve;     /* tension against elongation */
+    double breaking_load; /* N; > 0: the line breaks when its tension exceeds it
+                             (0: never) */
+    int release_on_break; /* 1: a broken line carries no load from then on */
 } moor_line;
 
 typedef struct moor_fender {
@@ -75,8 +78,14 @@ typedef struct moor_fender {
     double contact[3];    /* contact point on the hull: earth coordinates at zero motion */
     double face[3];       /* a point of the berth-face plane, earth */
     double normal[3];     /* unit normal of the face, towards the ship (the push) */
-    moor_curve curve;     /* force against compression */
+    moor_curve curve;     /* force against compression (the loading curve) */
+    double friction;      /* Coulomb coefficient mu in the face plane (0: none) */
+    double slip_velocity; /* v_eps of the regularised stick-slip, m/s (0.01) */
+    int vertical_free;    /* 1: no friction along earth z (vertical wheels) */
+    double hysteresis;    /* h, 0 <= h < 1: unloading force (1 - h) f(delta) */
 } moor_fender;
+
+#define MOOR_SLIP_VELOCITY 0.01   /* default v_eps, m/s */
 
 typedef struct moor_berth {
     char *path;                        /* owned, for messages */
@@ -118,6 +127,18 @@ void moor_rotation(const double angle[3], double R[9]);
  * [nlines] and fender forces [nfenders] when not NULL. */
 void moor_berth_loads(const moor_berth *b, const double ref[3], const double x[6],
                       double f[6], double *tension, double *fender_force);
+
+/* The same with the state of a run: v[6] the velocity x' (NULL: at rest,
+ * no friction, every fender loading), broken [nlines] (NULL: none broken;
+ * a broken line with release_on_break carries nothing and reports 0).
+ * Friction F = -mu N v_t / sqrt(|v_t|^2 + v_eps^2), v_t the contact
+ * point's velocity in the face plane (without its component along the
+ * earth z projected on the plane when vertical_free); hysteresis: the
+ * normal force is (1 - h) f(delta) while the compression decreases.
+ * friction (if not NULL) gets [nfenders][3] friction forces, earth axes. */
+void moor_berth_loads_state(const moor_berth *b, const double ref[3], const double x[6],
+                            const double v[6], const unsigned char *broken, double f[6],
+                            double *tension, double *fender_force, double *friction);
 
 /* Resets the unstretched length of every line with a pretension so that
  * its tension at motion x is the pretension; returns the largest change of
@@ -212,6 +233,8 @@ typedef struct moor_result {
     double *elevation;        /* owned [nt] */
     double *tension;          /* owned [nt][nlines] */
     double *fender_force;     /* owned [nt][nfenders] */
+    int64_t *line_broken;     /* owned [nlines]: 1 when the line broke */
+    double *break_time;       /* owned [nlines]: time of breaking, s (-1: did not) */
     double equilibrium[6];    /* static position */
     double residual;          /* |F| at it, N (max over modes, moments / 1 m) */
     int newton_iterations;

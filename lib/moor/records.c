@@ -122,6 +122,39 @@ static int berth_records(const moor_result *r, const moor_model *m, hdb_set *out
     return rc;
 }
 
+/* moor/line_broken [nlines] i64 and moor/line_break_time [nlines], when a
+ * line has a breaking load. */
+static int broken_records(const moor_result *r, const moor_berth *b, hdb_set *out,
+                          hk_error *err)
+{
+    int any = 0;
+    for (size_t i = 0; i < b->nlines; i++)
+        any |= b->lines[i].breaking_load > 0;
+    if (!any)
+        return HK_OK;
+    uint64_t d[1] = {r->nlines};
+    hdb_record *rec;
+    int rc = hdb_record_new(&rec, "moor/line_broken", HDB_I64, 1, d, err);
+    if (rc)
+        return rc;
+    memcpy(rec->data, r->line_broken, rec->nbytes);
+    rc = hdb_record_describe(rec, "1", "1 when the line broke (tension above its breaking load)",
+                             err);
+    if (rc) {
+        hdb_record_free(rec);
+        return rc;
+    }
+    rc = hdb_set_put(out, rec, err);
+    if (!rc)
+        rc = set_names(out, "moor/line_broken", b, 1, err);
+    if (!rc)
+        rc = put_array(out, "moor/line_break_time", 1, d, r->break_time, "s",
+                       "time at which the line broke (-1: it did not)", err);
+    if (!rc)
+        rc = set_names(out, "moor/line_break_time", b, 1, err);
+    return rc;
+}
+
 static int equilibrium_record(const moor_result *r, hdb_set *out, hk_error *err)
 {
     uint64_t d[1] = {6};
@@ -202,6 +235,8 @@ int moor_result_records(const moor_result *r, const moor_model *m, const moor_op
         rc = berth_records(r, m, out, err);
     if (!rc && m->berth)
         rc = equilibrium_record(r, out, err);
+    if (!rc && m->berth && r->nlines)
+        rc = broken_records(r, m->berth, out, err);
     if (!rc && opt->has_seed && m->nwaves)
         rc = phase_record(m, opt, out, err);
     if (!rc && opt->duration > opt->ramp + opt->dt)

@@ -112,9 +112,98 @@ typedef struct stepper {
                          are always contiguous, oldest first */
     double k0[36];    /* K form: (dt/2) K(0), the current velocity's own term */
     double *z;        /* state space: [nss] states, then stage scratch [8][nss] */
+    unsigned char *broken; /* [nlines]: 1 once a line has broken */
+    double *ph;       /* [nwaves][2]: cos, sin of theta_m at half step kph */
+    double *rot;      /* [nwaves][2]: cos, sin of omega_m dt/2 */
+    size_t kph;       /* the half step of ph (SIZE_MAX: none yet) */
     size_t cached[2]; /* half-step indices of the wave loads kept (SIZE_MAX: none) */
     double wave[2][6];
 } stepper;
+
+/* Re-anchor the rotated phasors with exact cosines and sines every this
+ * many half steps (moor.md, "Speed"). */
+#define PHASOR_ANCHOR 256
+
+/* cos, sin of theta_m = omega_m t + phi_m at t = k dt/2: by one rotation
+ * e^{i omega_m dt/2} from half step k - 1, exact at every PHASOR_ANCHOR-th
+ * half step and whenever k does not follow the last one.  The sequence of
+ * half steps of a run is fixed, so the values are reproducible. */
+static const double *phasors(stepper *s, size_t k)
+{
+    const moor_model *m = s->m;
+    if (k == s->kph)
+        return s->ph;
+    if (k % PHASOR_ANCHOR == 0 || s->kph == SIZE_MAX || k != s->kph + 1) {
+        double t = (double)k * (0.5 * s->opt->dt);
+        for (size_t i = 0; i < m->nwaves; i++) {
+            double th = m->omega[i] * t + m->phase[i];
+            s->ph[2 * i] = cos(th);
+            s->ph[2 * i + 1] = sin(th);
+        }
+    } else {
+        for (size_t i = 0; i < m->nwaves; i++) {
+            double c = s->ph[2 * i], sn = s->ph[2 * i + 1];
+            double rc = s->rot[2 * i], rs = s->rot[2 * i + 1];
+            s->ph[2 * i] = c * rc - sn * rs;
+            s->ph[2 * i + 1] = sn * rc + c * rs;
+        }
+    }
+    s->kph = k;
+    return s->ph;
+}
+
+/* hk_slow_drift_force of lib/waves from the phasors cs [n][2]. */
+static double drift_force(int form, size_t n, const double *a, const double *cs,
+                          const double *diag, size_t stride)
+{
+    double pr = 0, pi = 0, qr = 0, qi = 0;
+    for (size_t m = 0; m < n; m++) {
+        double c = cs[2 * m], s = cs[2 * m + 1], d = diag[m * stride];
+        if (form == HK_QTF_ARITHMETIC) {
+            pr += a[m] * d * c;
+            pi += a[m] * d * s;
+            qr += a[m] * c;
+            qi += a[m] * s;
+        } else if (d > 0) {
+            double r = a[m] * sqrt(d);
+            pr += r * c;
+            pi += r * s;
+        } else if (d < 0) {
+            double r = a[m] * sqrt(-d);
+            qr += r * c;
+            qi += r * s;
+        }
+    }
+    if (form == HK_QTF_ARITHMETIC)
+        return pr * qr + pi * qi;
+    return pr * pr + pi * pi - (qr * qr + qi * qi);
+}
+
+/* X1 + X2 (unramped) at half step k from the phasors. */
+static void wave_load_k(stepper *s, size_t k, double f[6])
+{
+    const moor_model *m = s->m;
+    memset(f, 0, 6 * sizeof *f);
+    int second = s->opt->second_order && m->drift;
+    if (!m->nwaves || (!m->excitation && !second))
+        return;
+    const double *cs = phasors(s, k);
+    if (m->excitation) {
+        for (size_t i = 0; i < m->nwaves; i++) {
+            double c = cs[2 * i], sn = cs[2 * i + 1];
+            const double *X = m->excitation + 12 * i;
+            for (int j = 0; j < 6; j++)
+                f[j] += m->amplitude[i] * (X[2 * j] * c - X[2 * j + 1] * sn);
+        }
+    }
+    if (second) {
+        double f2[6];
+        for (int j = 0; j < 6; j++)
+            f2[j] = drift_force(m->drift_form, m->nwaves, m->amplitude, cs, m->drift + j, 6);
+        for (int j = 0; j < 6; j++)
+            f[j] += f2[j];
+    }
+}
 
 /* The ramped wave load at t = k dt/2: the RK stages need it at three
  * half steps per step, two of them shared (the mid stages; the last
@@ -127,7 +216,7 @@ static const double *wave_at(stepper *s, size_t k)
     int c = s->cached[0] == SIZE_MAX || (s->cached[1] != SIZE_MAX && s->cached[0] < s->cached[1])
                 ? 0 : 1;
     double t = (double)k * (0.5 * s->opt->dt), r = moor_ramp(t, s->opt->ramp);
-    moor_wave_load(s->m, s->opt->second_order, t, s->wave[c]);
+    wave_load_k(s, k, s->wave[c]);
     for (int i = 0; i < 6; i++)
         s->wave[c][i] *= r;
     s->cached[c] = k;
@@ -143,7 +232,7 @@ static void applied_load(stepper *s, size_t k, const double x[6], const double v
     for (int i = 0; i < 6; i++)
         f[i] = w[i] + m->constant_force[i];
     if (m->berth)
-        moor_berth_loads(m->berth, m->reference, x, f, NULL, NULL);
+        moor_berth_loads_state(m->berth, m->reference, x, v, s->broken, f, NULL, NULL, NULL);
     for (int i = 0; i < 6; i++)
         for (int j = 0; j < 6; j++)
             f[i] -= m->stiffness[6 * i + j] * x[j] + m->damping[6 * i + j] * v[j];
@@ -312,8 +401,12 @@ static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, int for
     r->elevation = malloc(nt * sizeof *r->elevation);
     r->tension = malloc((nl ? nl : 1) * nt * sizeof *r->tension);
     r->fender_force = malloc((nf ? nf : 1) * nt * sizeof *r->fender_force);
+    r->line_broken = calloc(nl ? nl : 1, sizeof *r->line_broken);
+    r->break_time = malloc((nl ? nl : 1) * sizeof *r->break_time);
     int ok = r->time && r->motion && r->motion_cog && r->velocity && r->elevation && r->tension &&
-             r->fender_force;
+             r->fender_force && r->line_broken && r->break_time;
+    for (size_t i = 0; ok && i < nl; i++)
+        r->break_time[i] = -1;
     if (ok && forces) {
         r->force1 = malloc(6 * nt * sizeof *r->force1);
         r->force2 = malloc(6 * nt * sizeof *r->force2);
@@ -337,6 +430,10 @@ void moor_result_free(moor_result *r)
     free(r->fender_force);
     free(r->force1);
     free(r->force2);
+    free(r->line_broken);
+    free(r->break_time);
+    r->line_broken = NULL;
+    r->break_time = NULL;
     r->time = r->motion = r->motion_cog = r->velocity = r->elevation = r->tension = r->fender_force = NULL;
     r->force1 = r->force2 = NULL;
 }
@@ -353,7 +450,7 @@ void moor_point_motion(const double ref[3], const double x[6], const double p[3]
 }
 
 static void sample(const moor_model *m, const moor_options *opt, moor_result *r, size_t n,
-                   double t, const double x[6], const double v[6])
+                   double t, const double x[6], const double v[6], unsigned char *broken)
 {
     r->time[n] = t;
     memcpy(r->velocity + 6 * n, v, 6 * sizeof *v);
@@ -372,15 +469,36 @@ static void sample(const moor_model *m, const moor_options *opt, moor_result *r,
         }
     }
     if (m->berth) {
-        double f[6] = {0};
-        moor_berth_loads(m->berth, m->reference, x, f, r->tension + r->nlines * n,
-                         r->fender_force + r->nfenders * n);
+        double f[6] = {0}, *T = r->tension + r->nlines * n;
+        moor_berth_loads_state(m->berth, m->reference, x, v, broken, f, T,
+                               r->fender_force + r->nfenders * n, NULL);
+        /* a line breaks at the first sample whose tension exceeds its
+         * breaking load; the step from there on sees it broken */
+        for (size_t i = 0; i < r->nlines; i++) {
+            double bl = m->berth->lines[i].breaking_load;
+            if (!broken[i] && bl > 0 && T[i] > bl) {
+                broken[i] = 1;
+                r->line_broken[i] = 1;
+                r->break_time[i] = t;
+            }
+        }
     }
 }
 
 /* The ring of the convolution, K(0), the state-space states. */
 static int stepper_alloc(stepper *s, const moor_model *m, hk_error *err)
 {
+    size_t nl = m->berth ? m->berth->nlines : 0;
+    s->broken = calloc(nl ? nl : 1, 1);
+    s->ph = malloc(2 * (m->nwaves ? m->nwaves : 1) * sizeof *s->ph);
+    s->rot = malloc(2 * (m->nwaves ? m->nwaves : 1) * sizeof *s->rot);
+    if (!s->broken || !s->ph || !s->rot)
+        return hk_fail(err, HK_ENOMEM, "out of memory for the run state");
+    s->kph = SIZE_MAX;
+    for (size_t i = 0; i < m->nwaves; i++) {
+        s->rot[2 * i] = cos(m->omega[i] * 0.5 * s->opt->dt);
+        s->rot[2 * i + 1] = sin(m->omega[i] * 0.5 * s->opt->dt);
+    }
     if (m->radiation != MOOR_RADIATION_SS && m->nk > 1 && m->kernel_rev) {
         s->nring = m->nk - 1;
         s->ring = calloc(12 * s->nring, sizeof *s->ring);
@@ -429,17 +547,23 @@ int moor_run(const moor_model *m, const moor_options *opt, const double start[6]
     if (rc) {
         free(s.ring);
         free(s.z);
+        free(s.broken);
+        free(s.ph);
+        free(s.rot);
         return rc;
     }
     double x[6], v[6] = {0}, mu[6] = {0};
     memcpy(x, start, sizeof x);
     for (size_t n = 0; n < nt; n++) {
-        sample(m, opt, res, n, (double)n * opt->dt, x, v);
+        sample(m, opt, res, n, (double)n * opt->dt, x, v, s.broken);
         if (n + 1 < nt)
             rk4_step(&s, n, x, v, mu);
     }
     free(s.ring);
     free(s.z);
+    free(s.broken);
+    free(s.ph);
+    free(s.rot);
     for (size_t i = 0; i < 6 * nt; i++)
         if (!isfinite(res->motion[i])) {
             size_t n = i / 6;

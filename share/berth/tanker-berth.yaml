@@ -30,6 +30,23 @@ run:
 #                            # about the reference point, earth axes
 # springs: {sway: 0}         # extra linear stiffness: surge .. yaw or matrix
 # damping: {roll: 0}         # extra linear damping: surge .. yaw or matrix
+#
+# Optional per line (off; the study's lines do not break):
+#   breaking_load: 2.45e6     # N: the line is flagged broken (moor/line_broken,
+#                             # moor/line_break_time, a note on stderr) at the
+#                             # first sample whose tension exceeds it
+#   release_on_break: false   # true: a broken line carries no load from then on
+# Optional per fender (off; the study's fenders are wheels on springs with
+# no friction):
+#   curve: {compression: [...], force: [...], scale: 9806.65}
+#                             # force-compression table instead of stiffness
+#                             # (PCHIP, as the line curve)
+#   friction: 0               # Coulomb mu in the face plane, regularised:
+#                             # F = -mu N v_t / sqrt(|v_t|^2 + v_eps^2)
+#   slip_velocity: 0.01       # v_eps, m/s (the stick-slip transition)
+#   vertical_sliding: friction  # free: no friction along z (vertical wheels)
+#   hysteresis: 0             # h, 0 <= h < 1: while the compression decreases
+#                             # the force is (1 - h) times the loading curve
 
 lines:
   # Four lines bow to stern, all with the same curve; pretension 20 t at

@@ -62,6 +62,20 @@ cmp -s <("$HDB" cat n2.hdb ts/motion) <("$HDB" cat out.hdb ts/motion) && fail "-
 # 6. the shipped berth file parses and runs
 "$MOORSTEP" -q --berth "$BERTH" --duration 20 in.hdb >ship.hdb 2>ship.err || fail "shipped berth: $(cat ship.err)"
 "$HDB" ls ship.hdb | grep -q '^ts/line_tension  *f64  \[201\]\[4\]' || fail "shipped berth: not 4 lines"
+"$HDB" ls ship.hdb | grep -q '^moor/line_broken' && fail "shipped berth: moor/line_broken without a breaking load"
+# 6a. a breaking load below the pretension (the bow line breaks at t = 0 and
+# is released), fender friction and hysteresis
+sed -e 's/^    pretension: 196133       # N (20 t)$/&\n    breaking_load: 1.9e5\n    release_on_break: true/' \
+    -e 's/^    stiffness: 1.5445e7      # N\/m$/&\n    friction: 0.2\n    vertical_sliding: free\n    hysteresis: 0.1/' \
+    "$BERTH" >brk.yaml
+grep -q 'release_on_break: true' brk.yaml && grep -q 'hysteresis: 0.1' brk.yaml || fail "brk.yaml not made"
+"$MOORSTEP" -q --berth brk.yaml --duration 20 in.hdb >brk.hdb 2>brk.err || fail "breaking: $(cat brk.err)"
+grep -q "^moorstep: line 'bow' broke at t = 0 s (breaking load 190000 N), released" brk.err ||
+    fail "breaking: no note: $(cat brk.err)"
+"$HDB" ls brk.hdb | grep -q '^moor/line_broken  *i64  \[4\]' || fail "breaking: no moor/line_broken"
+"$HDB" ls brk.hdb | grep -q '^moor/line_break_time  *f64  \[4\]' || fail "breaking: no moor/line_break_time"
+[ "$("$HDB" cat brk.hdb moor/line_broken | tr -s ' \n' ' ' | sed 's/^ //;s/ $//')" = "1 0 0 0" ] ||
+    fail "breaking: moor/line_broken is $("$HDB" cat brk.hdb moor/line_broken)"
 
 # 6b. stats/ records, --summary, --decay
 "$HDB" ls out.hdb | grep -q '^stats/motion  *f64  \[6\]\[6\]' || fail "no stats/motion"
