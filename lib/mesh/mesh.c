@@ -1,0 +1,186 @@
+/* mesh.c -- the mesh container: allocation, merging, placing, mirroring. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mesh_internal.h"
+
+void hk_mesh_free(hk_mesh *mesh)
+{
+    if (!mesh)
+        return;
+    free(mesh->v);
+    free(mesh->p);
+    free(mesh);
+}
+
+int mesh_alloc(hk_mesh **out, size_t nv, size_t np, hk_error *err)
+{
+    *out = NULL;
+    hk_mesh *m = calloc(1, sizeof *m);
+    if (!m)
+        return hk_fail(err, HK_ENOMEM, "out of memory");
+    m->v = calloc(nv ? nv * 3 : 1, sizeof *m->v);
+    m->p = calloc(np ? np * 4 : 1, sizeof *m->p);
+    if (!m->v || !m->p) {
+        hk_mesh_free(m);
+        return hk_fail(err, HK_ENOMEM, "out of memory for a mesh of %zu panels", np);
+    }
+    m->nv = nv;
+    m->np = np;
+    m->ulen = 1;
+    *out = m;
+    return HK_OK;
+}
+
+typedef struct keyed_vertex {
+    double x[3];
+    size_t index;
+} keyed_vertex;
+
+static int compare_vertex(const void *pa, const void *pb)
+{
+    const keyed_vertex *a = pa, *b = pb;
+    for (int k = 0; k < 3; k++)
+        if (a->x[k] != b->x[k])
+            return a->x[k] < b->x[k] ? -1 : 1;
+    return (a->index > b->index) - (a->index < b->index);
+}
+
+/* Equal coordinates (0 and -0 alike). */
+static int same_point(const double *a, const double *b)
+{
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
+static void tidy_panel(int64_t *q)
+{
+    int64_t d[4];
+    int n = 0;
+    for (int k = 0; k < 4; k++) {
+        if (q[k] < 0)
+            continue;
+        if (n > 0 && d[n - 1] == q[k])
+            continue;
+        d[n++] = q[k];
+    }
+    if (n > 1 && d[n - 1] == d[0])
+        n--;
+    if (n == 3) {
+        memcpy(q, d, 3 * sizeof *d);
+        q[3] = -1;
+    }
+}
+
+int mesh_merge_vertices(hk_mesh *mesh, hk_error *err)
+{
+    size_t nv = mesh->nv;
+    if (nv == 0)
+        return HK_OK;
+    keyed_vertex *kv = malloc(nv * sizeof *kv);
+    size_t *map = malloc(nv * sizeof *map);
+    if (!kv || !map) {
+        free(kv);
+        free(map);
+        return hk_fail(err, HK_ENOMEM, "out of memory merging %zu vertices", nv);
+    }
+    for (size_t i = 0; i < nv; i++) {
+        memcpy(kv[i].x, mesh->v + 3 * i, sizeof kv[i].x);
+        kv[i].index = i;
+    }
+    qsort(kv, nv, sizeof *kv, compare_vertex);
+    size_t n = 0;
+    for (size_t i = 0; i < nv; i++) {
+        if (i == 0 || !same_point(kv[i - 1].x, kv[i].x)) {
+            memcpy(mesh->v + 3 * n, kv[i].x, sizeof kv[i].x);
+            n++;
+        }
+        map[kv[i].index] = n - 1;
+    }
+    mesh->nv = n;
+    for (size_t k = 0; k < 4 * mesh->np; k++)
+        if (mesh->p[k] >= 0)
+            mesh->p[k] = (int64_t)map[mesh->p[k]];
+    for (size_t j = 0; j < mesh->np; j++)
+        tidy_panel(mesh->p + 4 * j);
+    free(kv);
+    free(map);
+    return HK_OK;
+}
+
+void hk_mesh_transform(hk_mesh *mesh, double scale, const double shift[3])
+{
+    for (size_t i = 0; i < mesh->nv; i++)
+        for (int k = 0; k < 3; k++)
+            mesh->v[3 * i + k] = scale * mesh->v[3 * i + k] + shift[k];
+}
+
+void hk_mesh_flip(hk_mesh *mesh)
+{
+    for (size_t j = 0; j < mesh->np; j++) {
+        int64_t *q = mesh->p + 4 * j;
+        int n = q[3] < 0 ? 3 : 4;
+        int64_t t = q[1];   /* q[0] stays: the 1-3 diagonal is kept */
+        q[1] = q[n - 1];
+        q[n - 1] = t;
+    }
+}
+
+double hk_mesh_zmin(const hk_mesh *mesh)
+{
+    double z = mesh->nv ? mesh->v[2] : 0;
+    for (size_t i = 1; i < mesh->nv; i++)
+        z = fmin(z, mesh->v[3 * i + 2]);
+    return z;
+}
+
+/* Writes the mirror image (coordinates times sign) of the first nv vertices
+ * and np panels as block number copy (at vertex copy*nv, panel copy*np). */
+static void mirror_into(hk_mesh *dst, size_t nv, size_t np, size_t copy, const double sign[3])
+{
+    size_t v0 = copy * nv, p0 = copy * np;
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++)
+            dst->v[3 * (v0 + i) + k] = sign[k] * dst->v[3 * i + k];
+    for (size_t j = 0; j < np; j++) {
+        const int64_t *q = dst->p + 4 * j;
+        int64_t *r = dst->p + 4 * (p0 + j);
+        int n = q[3] < 0 ? 3 : 4;
+        /* reversed, as a mirror turns faces inside out, keeping the first
+         * vertex so that a quadrilateral keeps its 1-3 diagonal */
+        r[0] = q[0] + (int64_t)v0;
+        for (int k = 1; k < n; k++)
+            r[k] = q[n - k] + (int64_t)v0;
+        if (n == 3)
+            r[3] = -1;
+    }
+}
+
+int hk_mesh_expand(const hk_mesh *mesh, hk_mesh **out, hk_error *err)
+{
+    size_t copies = (size_t)(1 + (mesh->isx != 0)) * (size_t)(1 + (mesh->isy != 0));
+    hk_mesh *m;
+    int rc = mesh_alloc(&m, mesh->nv * copies, mesh->np * copies, err);
+    if (rc)
+        return rc;
+    memcpy(m->v, mesh->v, mesh->nv * 3 * sizeof *m->v);
+    memcpy(m->p, mesh->p, mesh->np * 4 * sizeof *m->p);
+    m->ulen = mesh->ulen;
+    m->grav = mesh->grav;
+    size_t nv = mesh->nv, np = mesh->np, have = 1;
+    if (mesh->isy) {
+        mirror_into(m, nv, np, 1, (const double[3]){1, -1, 1});
+        have = 2;
+    }
+    if (mesh->isx) {
+        /* the x-mirror of everything there so far */
+        mirror_into(m, nv * have, np * have, 1, (const double[3]){-1, 1, 1});
+    }
+    rc = mesh_merge_vertices(m, err);
+    if (rc) {
+        hk_mesh_free(m);
+        return rc;
+    }
+    *out = m;
+    return HK_OK;
+}
