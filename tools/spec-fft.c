@@ -171,13 +171,9 @@ static int pass_through(hdb_reader *rd, hdb_writer *wr, hdb_set *ts,
             rc = hdb_reader_skip(rd, err);
         } else if (hk_is_ts_name(info->name)) {
             hdb_record *rec;
-            rc = hdb_reader_load(rd, &rec, err);
-            if (!rc)
-                rc = hdb_writer_put(wr, rec, err);
+            rc = hdb_reader_load_copy(rd, wr, &rec, err);
             if (!rc)
                 rc = hdb_set_put(ts, rec, err);
-            else
-                hdb_record_free(rec);
         } else {
             rc = hdb_reader_copy(rd, wr, err);
         }

@@ -188,6 +188,10 @@ int hdb_reader_skip(hdb_reader *rd, hk_error *err);
 /* Copies the current record byte for byte to wr (pass-through), verifying
  * the checksum on the way; memory use is bounded whatever the size. */
 int hdb_reader_copy(hdb_reader *rd, hdb_writer *wr, hk_error *err);
+/* Both at once: loads the current record (owned by the caller) and copies
+ * it byte for byte to wr, reading and hashing the payload once.  For a tool
+ * that passes a record on and also needs its values. */
+int hdb_reader_load_copy(hdb_reader *rd, hdb_writer *wr, hdb_record **out, hk_error *err);
 /* Minor format version of the stream being read. */
 int hdb_reader_minor(const hdb_reader *rd);
 /* Index (0-based) of the current record, for messages. */

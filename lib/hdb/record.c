@@ -121,7 +121,7 @@ uint64_t hdb_record_count(const hdb_record *rec)
  * reading a gigabyte into 4 KiB pages costs a quarter of a million page
  * faults, which dominates the read time.  +1 keeps text NUL-terminated and
  * makes an empty payload a valid pointer. */
-#define HUGE_PAYLOAD ((size_t)4 << 20)
+#define HUGE_PAYLOAD ((size_t)2 << 20)
 #define HUGE_ALIGN ((size_t)2 << 20)
 
 static void *payload_alloc(size_t nbytes, int zero)
@@ -132,12 +132,14 @@ static void *payload_alloc(size_t nbytes, int zero)
             return calloc(1, nbytes + 1);
         p = malloc(nbytes + 1);
     } else {
+        /* whole huge pages: at most 2 MiB more, for a payload of 2 MiB or more */
+        size_t size = (nbytes + 1 + HUGE_ALIGN - 1) / HUGE_ALIGN * HUGE_ALIGN;
         void *v = NULL;
-        if (posix_memalign(&v, HUGE_ALIGN, nbytes + 1) != 0)
+        if (size < nbytes || posix_memalign(&v, HUGE_ALIGN, size) != 0)
             return NULL;
         p = v;
 #ifdef MADV_HUGEPAGE
-        madvise(p, nbytes + 1 - (nbytes + 1) % HUGE_ALIGN, MADV_HUGEPAGE);   /* a hint only */
+        madvise(p, size, MADV_HUGEPAGE);   /* a hint only */
 #endif
     }
     if (!p)

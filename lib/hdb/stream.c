@@ -787,6 +787,41 @@ int hdb_reader_copy(hdb_reader *rd, hdb_writer *wr, hk_error *err)
     return rc;
 }
 
+int hdb_reader_load_copy(hdb_reader *rd, hdb_writer *wr, hdb_record **out, hk_error *err)
+{
+    *out = NULL;
+    if (rd->state != AT_PAYLOAD)
+        return hk_fail(err, HK_EINVAL, "%s: reader used out of order", rd->label);
+    hdb_record *rec;
+    int rc = hdb_record_alloc(&rec, rd->info.name, rd->info.type, rd->info.ndims,
+                              rd->info.dims, 0, err);
+    if (rc)
+        return hk_fail_prefix(err, rc, RECFMT, RECARG);
+    for (size_t i = 0; i < rd->info.nattrs && !rc; i++)
+        rc = hdb_record_set_attr(rec, rd->info.attrs[i].key, rd->info.attrs[i].value, err);
+    unsigned char hash[8];
+    put64(hash, XXH64(rd->hdr, rd->hdr_len, 0));
+    if (!rc)
+        rc = write_bytes(wr, rd->hdr, rd->hdr_len, err);
+    if (!rc)
+        rc = write_bytes(wr, hash, 8, err);
+    /* one read of the payload: into memory and out again, hashed once */
+    if (!rc)
+        rc = consume_payload(rd, rec->data, wr->fp, wr->label, err);
+    if (!rc && rec->type == HDB_TEXT && !utf8_valid(rec->data, (size_t)rec->nbytes))
+        rc = hk_fail(err, HK_EFORMAT, "%s: record %llu '%s': text is not valid UTF-8",
+                     rd->label, (unsigned long long)(rd->index - 1), rec->name);
+    if (rc) {
+        hdb_record_free(rec);
+        return rc;
+    }
+    if (HOST_BIG_ENDIAN && rec->type != HDB_TEXT)
+        swap_words(rec->data, (size_t)rec->nbytes);
+    wr->count++;
+    *out = rec;
+    return HK_OK;
+}
+
 int hdb_writer_finish(hdb_writer *wr, hk_error *err)
 {
     if (wr->finished)
