@@ -103,6 +103,15 @@ static mode_t default_file_mode(void)
 /* Where the data go until commit: an unnamed file in the target's folder
  * (O_TMPFILE), which vanishes by itself if the tool is killed, or failing
  * that a named temporary file beside the target. */
+static int isatty_path(const char *path)
+{
+    int fd = open(path, O_WRONLY | O_NOCTTY);
+    int tty = fd >= 0 && isatty(fd);
+    if (fd >= 0)
+        close(fd);
+    return tty;
+}
+
 static int open_temporary(hk_output *out, hk_error *err)
 {
     size_t n = strlen(out->path);
@@ -151,6 +160,21 @@ int hk_output_open(hk_output *out, const char *path, int binary, hk_error *err)
         out->label = "stdout";
         return HK_OK;
     }
+    /* A device or a pipe (-o /dev/null, -o /dev/stdout, a FIFO) is written
+     * in place: renaming a temporary file over it would replace it. */
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        if (S_ISDIR(st.st_mode))
+            return hk_fail(err, HK_EINVAL, "%s: is a directory", path);
+        if (binary && S_ISCHR(st.st_mode) && isatty_path(path))
+            return hk_fail(err, HK_EINVAL, "%s: refusing to write a binary database to a "
+                           "terminal", path);
+        if (!(out->fp = fopen(path, "wb")))
+            return hk_fail(err, HK_EIO, "%s: %s", path, strerror(errno));
+        out->in_place = 1;
+        out->label = path;
+        return HK_OK;
+    }
     if (!(out->path = strdup(path)))
         return hk_fail(err, HK_ENOMEM, "out of memory");
     int rc = open_temporary(out, err);
@@ -184,6 +208,16 @@ static int name_unnamed(hk_output *out)
 
 int hk_output_commit(hk_output *out, hk_error *err)
 {
+    if (out->in_place) {
+        int bad = fflush(out->fp) != 0;
+        int e = errno;
+        bad |= fclose(out->fp) != 0;
+        out->fp = NULL;
+        out->in_place = 0;
+        return bad ? hk_fail(err, e == EPIPE ? HK_EPIPE : HK_EIO, "%s: %s", out->label,
+                             strerror(e))
+                   : HK_OK;
+    }
     if (!out->path) {
         if (fflush(stdout) != 0)
             return errno == EPIPE ? HK_EPIPE
@@ -212,6 +246,7 @@ void hk_output_abort(hk_output *out)
     if (out->fp && out->fp != stdout)
         fclose(out->fp);   /* an unnamed file vanishes here */
     out->fp = NULL;
+    out->in_place = 0;
     if (out->tmp && !out->unnamed)
         remove(out->tmp);
     free(out->tmp);

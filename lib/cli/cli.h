@@ -69,12 +69,14 @@ void hk_cli_close_input(FILE *fp);
 /* An output that appears only when complete.  For a named path the data go
  * to a temporary file in the same folder (unnamed where the system allows,
  * so that not even a killed tool leaves it behind), renamed over path by
- * commit.  The file gets the mode open(2) would give: 0666 less the umask. */
+ * commit.  The file gets the mode open(2) would give: 0666 less the umask.
+ * A path that is a device or a pipe (-o /dev/null) is written in place. */
 typedef struct hk_output {
     FILE *fp;
     char *path;   /* owned; NULL for stdout */
     char *tmp;    /* owned; the temporary file's name (once it has one) */
     int unnamed;  /* 1 while the data sit in an unnamed (O_TMPFILE) file */
+    int in_place; /* 1 for a device or pipe, written directly */
     const char *label;
 } hk_output;
 

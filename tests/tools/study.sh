@@ -17,6 +17,16 @@ grep -q 'estimated by the Ogilvie relation' "$out/summary.txt" || fail "summary:
 # written through a temporary file, yet with the mode the umask gives
 [ "$(stat -c %a "$out/tanker.hdb")" = 644 ] || fail "tanker.hdb has mode $(stat -c %a "$out/tanker.hdb")"
 ls "$out" | grep -q '\.tmp' && fail "a temporary file was left behind"
+# -o onto a pipe (or a device such as /dev/null) writes into it; renaming a
+# temporary file over it would replace it with a regular file
+fifo="$out/fifo"
+mkfifo "$fifo"
+"$bin/hdb" ls "$fifo" > "$out/fifo.ls" &
+"$bin/hdb" rm -o "$fifo" -i "$out/tanker.hdb" hydro/stiffness || fail "hdb rm -o FIFO failed"
+wait
+[ -p "$fifo" ] || fail "-o FIFO replaced the FIFO"
+grep -q '^hydro/omega' "$out/fifo.ls" || fail "nothing came through the FIFO"
+rm -f "$fifo"
 # the HAMS limits were dropped, and irf's estimate took their place
 "$bin/hdb" ls "$out/tanker.hdb" | grep -q added_mass_inf && fail "HAMS A(inf) not dropped"
 "$bin/hdb" ls -l "$out/tanker-irf.hdb" | grep -q 'method: ogilvie' || fail "no Ogilvie A(inf)"
