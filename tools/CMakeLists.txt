@@ -23,6 +23,7 @@ hk_add_tool(spec-bin hk_waves)
 hk_add_tool(spec-fft hk_signal)
 hk_add_tool(moorstep hk_moor)
 hk_add_tool(mesh2db hk_mesh)
+hk_add_tool(sections2mesh hk_mesh)
 
 # hdb: a dispatcher and one file per group of subcommands (hdb/hdb_tool.h).
 add_executable(hdb hdb/main.c hdb/common.c hdb/ls_cat_check.c hdb/rm_merge.c

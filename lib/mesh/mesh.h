@@ -106,6 +106,52 @@ int hk_mesh_hydrostatics(const hk_mesh *mesh, const hk_hydro_input *in,
  * gyr (about axes through the CoG parallel to x, y, z). */
 void hk_mass_matrix(double m, const double cog[3], const double gyr[3], double out[36]);
 
+/* ---- lofting from transverse sections (loft.c) ------------------------------ */
+
+/* Transverse sections of offsets as PDSTRIP's geomet.out holds them: a line
+ * "nsections symmetric draught", then per section a line "x npoints flag",
+ * the npoints y values and then the npoints z values (each list starting on
+ * a new line, free layout within it).  z is measured from the keel; the
+ * sections must follow each other forward (x increasing). */
+typedef struct hk_sections {
+    size_t n;           /* sections */
+    double draught;     /* waterline z above the keel from the file (0: none) */
+    double *x;          /* [n] */
+    size_t *npt;        /* [n] points of each section */
+    size_t *off;        /* [n + 1] offsets of the sections in y and z */
+    double *y, *z;      /* [off[n]] */
+} hk_sections;
+
+/* Reads a section file; errors name label:line (a wrong point count, a value
+ * that is not a finite number, a truncated file). */
+int hk_sections_read(FILE *fp, const char *label, hk_sections **out, hk_error *err);
+void hk_sections_free(hk_sections *s);
+
+typedef struct hk_loft_options {
+    size_t panels;        /* target panel count of the mesh returned */
+    int half;             /* 1: the half y >= 0 only, with ISY = 1 */
+    double draught;       /* waterline z above the keel; <= 0: the file's */
+    double end_grading;   /* 0..1: station spacing at the ends is (1 - this)
+                             times the mean */
+    double bilge_grading; /* weight of the turning angle (per radian, times
+                             the girth) against arc length in the girth spacing */
+    double aspect;        /* panel length / girthwise width aimed at */
+} hk_loft_options;
+
+/* Defaults: 2500 panels, whole body, the file's draught, grading 0.6 and
+ * 0.15, aspect 1.5. */
+void hk_loft_defaults(hk_loft_options *o);
+/* Lofts the hull below the waterline: each half section resampled at the
+ * same count of points by arc length (weighted by turning, so they gather at
+ * the bilge), monotone cubics through the sections along x, stations graded
+ * towards the ends, flat end caps (transom and bow) at the first and last
+ * sections.  The mesh has the waterline at z = 0 and keeps the file's x. */
+int hk_loft(const hk_sections *s, const hk_loft_options *o, hk_mesh **out, hk_error *err);
+
+/* Writes mesh as a WAMIT low-order .gdf (a triangle repeats its third
+ * vertex); title is put on the first line. */
+int hk_mesh_write_gdf(FILE *fp, const hk_mesh *mesh, const char *title, hk_error *err);
+
 /* ---- records ---------------------------------------------------------------- */
 
 /* Adds mesh/vertices, mesh/panels and mesh/symmetry for mesh (the stored

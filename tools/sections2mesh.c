@@ -1,0 +1,159 @@
+/* sections2mesh -- a hull's panel mesh below the waterline lofted from
+ * transverse sections of offsets (PDSTRIP geomet.out), written as a WAMIT
+ * low-order .gdf.  See sections2mesh(1) and share/doc/mesh.md. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "mesh.h"
+
+static const char usage_text[] =
+    "Usage: sections2mesh [options] SECTIONS > OUT.gdf\n"
+    "Loft a panel mesh of the hull below the waterline from transverse sections of\n"
+    "offsets (PDSTRIP geomet.out) and write it as a WAMIT low-order .gdf with the\n"
+    "waterline at z = 0, x as in the file (share/doc/mesh.md).\n"
+    "\n"
+    "Options:\n"
+    "  -o, --output FILE   write to FILE (atomically) instead of stdout\n"
+    "      --panels N      target panel count of the file (default 2500)\n"
+    "      --half          the half y >= 0 only, with ISY = 1\n"
+    "      --draught T     waterline T m above the keel (default: the file's)\n"
+    "      --help          this help\n"
+    "      --version       the version\n"
+    "\n"
+    "Exit status: 0 success, 1 failure, 2 usage error.\n";
+
+typedef struct args {
+    const char *out, *in;
+    hk_loft_options lo;
+} args;
+
+static const char *value_of(int argc, char **argv, int *i, const char *name)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) == 0 && a[n] == '=')
+        return a + n + 1;
+    if (strcmp(a, name) == 0 && *i + 1 < argc)
+        return argv[++*i];
+    return NULL;
+}
+
+static int is_opt(const char *a, const char *name)
+{
+    size_t n = strlen(name);
+    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
+}
+
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+{
+    const char *s = argv[*i];
+    if (strcmp(s, "--half") == 0) {
+        a->lo.half = 1;
+        return 0;
+    }
+    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+        a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
+                                      : value_of(argc, argv, i, "--output");
+        return a->out ? 0 : hk_cli_usage(tool, "%s needs a file name", s);
+    }
+    if (is_opt(s, "--panels")) {
+        const char *v = value_of(argc, argv, i, "--panels");
+        char *end;
+        long n = v ? strtol(v, &end, 10) : 0;
+        if (!v || *end || n < 20 || n > 10000000)
+            return hk_cli_usage(tool, "--panels: '%s' is not a count from 20 to 10000000",
+                                v ? v : "");
+        a->lo.panels = (size_t)n;
+        return 0;
+    }
+    if (is_opt(s, "--draught")) {
+        const char *v = value_of(argc, argv, i, "--draught");
+        if (!v || hk_parse_double(v, &a->lo.draught, 0) != 0 || !(a->lo.draught > 0))
+            return hk_cli_usage(tool, "--draught: '%s' is not a positive number", v ? v : "");
+        return 0;
+    }
+    return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+/* Returns -1 to go on, or an exit code. */
+static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
+{
+    memset(a, 0, sizeof *a);
+    hk_loft_defaults(&a->lo);
+    int only_paths = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!only_paths && strcmp(s, "--help") == 0) {
+            fputs(usage_text, stdout);
+            return HK_EXIT_OK;
+        }
+        if (!only_paths && strcmp(s, "--version") == 0)
+            return hk_cli_version(tool);
+        if (!only_paths && strcmp(s, "--") == 0) {
+            only_paths = 1;
+            continue;
+        }
+        if (!only_paths && s[0] == '-' && s[1] != 0) {
+            int rc = parse_option(tool, argc, argv, &i, a);
+            if (rc)
+                return rc;
+            continue;
+        }
+        if (a->in)
+            return hk_cli_usage(tool, "one section file only ('%s' and '%s')", a->in, s);
+        a->in = s;
+    }
+    if (!a->in)
+        return hk_cli_usage(tool, "no section file given");
+    return -1;
+}
+
+static int run(const args *a, hk_error *err)
+{
+    FILE *fp;
+    const char *label;
+    int rc = hk_cli_open_input(a->in, &fp, &label, err);
+    if (rc)
+        return rc;
+    hk_sections *s = NULL;
+    rc = hk_sections_read(fp, label, &s, err);
+    hk_cli_close_input(fp);
+    if (rc)
+        return rc;
+    hk_mesh *mesh = NULL;
+    rc = hk_loft(s, &a->lo, &mesh, err);
+    if (!rc) {
+        const char *base = strrchr(label, '/');
+        base = base ? base + 1 : label;
+        char title[512];
+        snprintf(title, sizeof title, "%s: hull below the waterline, %zu panels%s", base,
+                 mesh->np, mesh->isy ? ", half y >= 0 (ISY = 1)" : "");
+        hk_output out;
+        rc = hk_output_open(&out, a->out, 0, err);
+        if (!rc) {
+            rc = hk_mesh_write_gdf(out.fp, mesh, title, err);
+            if (!rc)
+                rc = hk_output_commit(&out, err);
+            else
+                hk_output_abort(&out);
+        }
+    }
+    hk_mesh_free(mesh);
+    hk_sections_free(s);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    hk_tool tool;
+    hk_cli_init(&tool, "sections2mesh", argc, argv);
+    args a;
+    int code = parse_args(&tool, argc, argv, &a);
+    if (code >= 0)
+        return code;
+    hk_error err;
+    int rc = run(&a, &err);
+    return hk_cli_finish(&tool, rc, &err);
+}
