@@ -28,8 +28,9 @@ static const char usage_text[] =
     "      --decay MODE=A     free decay in calm water from the equilibrium offset by A\n"
     "                         (m or rad) in MODE (surge .. yaw or 1 .. 6): natural\n"
     "                         period and logarithmic decrement (record decay/result)\n"
-    "      --summary          print the statistics of the run on stderr (degrees and\n"
-    "                         tonnes-force; the records stay SI)\n"
+    "      --summary          print the statistics of the run (on stdout with -o FILE,\n"
+    "                         else on stderr) in m, degrees and tonnes-force (the\n"
+    "                         records stay SI)\n"
     "      --radiation FORM   L (irf/L, default), K (irf/K) or state-space (irf/ss_*)\n"
     "                         (overrides run: radiation)\n"
     "      --roll-damping Z   extra roll damping, fraction Z of critical\n"
@@ -299,7 +300,7 @@ static int decay_record(const hk_tool *tool, const args *a, const moor_result *r
 
 /* One row of statistics: motions of the CoG in m and degrees, forces in
  * tonnes-force (the records stay SI). */
-static void summary_of(const hk_tool *tool, const hdb_set *set, const char *name,
+static void summary_of(FILE *fp, const char *prefix, const hdb_set *set, const char *name,
                        const char *what)
 {
     const hdb_record *r = hdb_set_find(set, name);
@@ -318,20 +319,27 @@ static void summary_of(const hk_tool *tool, const hdb_set *set, const char *name
             snprintf(label, sizeof label, "%s", mode_names[i]);
         else
             snprintf(label, sizeof label, "%zu", i + 1);
-        fprintf(stderr, "%s: %-6s %-6s %-3s max %11.5g  min %11.5g  mean %11.5g  std %11.5g  "
-                "sig %11.5g  mpm %11.5g\n", tool->name, what, label, unit, v[0], v[1], v[2],
-                v[3], v[4], v[5]);
+        fprintf(fp, "%s%-6s %-6s %-3s %11.5g %11.5g %11.5g %11.5g %11.5g %11.5g\n", prefix,
+                what, label, unit, v[0], v[1], v[2], v[3], v[4], v[5]);
     }
 }
 
-static void summary(const hk_tool *tool, const hdb_set *set)
+/* The table goes to stdout when the database goes to a file, else to
+ * stderr (stdout then carries the database), each line prefixed there. */
+static void summary(const hk_tool *tool, const hdb_set *set, const char *out)
 {
-    fprintf(stderr, "%s: statistics after the ramp (motions of the centre of gravity; "
-            "m, deg, t = tonnes-force)\n", tool->name);
-    summary_of(tool, set, "stats/wave_elevation", "wave");
-    summary_of(tool, set, "stats/motion", "motion");
-    summary_of(tool, set, "stats/line_tension", "line");
-    summary_of(tool, set, "stats/fender_force", "fender");
+    int to_stdout = out && strcmp(out, "-") != 0;
+    FILE *fp = to_stdout ? stdout : stderr;
+    char prefix[64];
+    snprintf(prefix, sizeof prefix, "%s%s", to_stdout ? "" : tool->name, to_stdout ? "" : ": ");
+    fprintf(fp, "%s# statistics after the ramp: motions of the centre of gravity in m and deg, "
+            "forces in t (tonnes-force)\n", prefix);
+    fprintf(fp, "%s# %-4s %-6s %-3s %11s %11s %11s %11s %11s %11s\n", prefix, "what", "item",
+            "in", "max", "min", "mean", "std", "sig(2std)", "mpm");
+    summary_of(fp, prefix, set, "stats/wave_elevation", "wave");
+    summary_of(fp, prefix, set, "stats/motion", "motion");
+    summary_of(fp, prefix, set, "stats/line_tension", "line");
+    summary_of(fp, prefix, set, "stats/fender_force", "fender");
 }
 
 /* The static equilibrium with every pretension holding there: Newton with
@@ -388,7 +396,7 @@ static int simulate(const hk_tool *tool, const args *a, moor_berth *b, hdb_set *
     if (!rc && !a->quiet)
         report(tool, &m, &r);
     if (!rc && a->summary)
-        summary(tool, set);
+        summary(tool, set, a->out);
     moor_result_free(&r);
     moor_model_free(&m);
     return rc;

@@ -80,7 +80,13 @@ grep -q "^moorstep: line 'bow' broke at t = 0 s (breaking load 190000 N), releas
 # 6b. stats/ records, --summary, --decay
 "$HDB" ls out.hdb | grep -q '^stats/motion  *f64  \[6\]\[6\]' || fail "no stats/motion"
 "$MOORSTEP" --summary -q --berth "$DATA/moor/short.yaml" in.hdb 2>sum.err >/dev/null || fail "--summary"
-grep -q '^moorstep: motion *surge *m *max' sum.err || fail "--summary output: $(cat sum.err)"
+grep -q '^moorstep: motion *surge *m  *[-0-9.e]' sum.err || fail "--summary output: $(cat sum.err)"
+# with -o FILE the table goes to stdout, comment lines first, one row per channel
+"$MOORSTEP" --summary -q --berth "$DATA/moor/short.yaml" in.hdb -o sum.hdb >sum.out 2>sum.err ||
+    fail "--summary -o"
+grep -q '^# what' sum.out || fail "--summary -o: no header: $(cat sum.out)"
+[ "$(grep -c '^motion ' sum.out)" -eq 6 ] || fail "--summary -o: six motion rows expected: $(cat sum.out)"
+[ -s sum.err ] && fail "--summary -o: stderr not empty: $(cat sum.err)"
 "$MOORSTEP" --berth "$DATA/moor/short.yaml" --decay sway=0.3 --duration 300 in.hdb \
     >decay.hdb 2>decay.err || fail "--decay: $(cat decay.err)"
 grep -q '^moorstep: free decay in sway from 0.3: period' decay.err || fail "--decay report: $(cat decay.err)"
