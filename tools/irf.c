@@ -35,24 +35,6 @@ typedef struct args {
     irf_options opt;
 } args;
 
-/* Option value: "--dt=0.1" or "--dt 0.1". */
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 static int positive(const hk_tool *tool, const char *name, const char *v, double *out)
 {
     if (!v)
@@ -62,8 +44,9 @@ static int positive(const hk_tool *tool, const char *name, const char *v, double
     return 0;
 }
 
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
+    args *a = ctx;
     const char *s = argv[*i];
     if (strcmp(s, "-q") == 0 || strcmp(s, "--quiet") == 0) {
         a->quiet = 1;
@@ -73,21 +56,23 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->opt.excitation = 1;
         return 0;
     }
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
     }
-    if (is_opt(s, "--dt"))
-        return positive(tool, "--dt", value_of(argc, argv, i, "--dt"), &a->opt.dt);
-    if (is_opt(s, "--tmax"))
-        return positive(tool, "--tmax", value_of(argc, argv, i, "--tmax"), &a->opt.tmax);
-    if (is_opt(s, "--state-space"))
-        return positive(tool, "--state-space", value_of(argc, argv, i, "--state-space"),
+    if (hk_cli_is_option(s, "--dt"))
+        return positive(tool, "--dt", hk_cli_option_value(argc, argv, i, "--dt"), &a->opt.dt);
+    if (hk_cli_is_option(s, "--tmax"))
+        return positive(tool, "--tmax", hk_cli_option_value(argc, argv, i, "--tmax"),
+                        &a->opt.tmax);
+    if (hk_cli_is_option(s, "--state-space"))
+        return positive(tool, "--state-space", hk_cli_option_value(argc, argv, i, "--state-space"),
                         &a->opt.ss_tol);
-    if (is_opt(s, "--max-order")) {
+    if (hk_cli_is_option(s, "--max-order")) {
         double v;
-        int rc = positive(tool, "--max-order", value_of(argc, argv, i, "--max-order"), &v);
+        int rc = positive(tool, "--max-order", hk_cli_option_value(argc, argv, i, "--max-order"),
+                          &v);
         if (rc)
             return rc;
         if (v != (int)v || v > 50)
@@ -95,8 +80,8 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->opt.ss_max_order = (int)v;
         return 0;
     }
-    if (is_opt(s, "--tail")) {
-        const char *v = value_of(argc, argv, i, "--tail");
+    if (hk_cli_is_option(s, "--tail")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--tail");
         if (v && strcmp(v, "fit") == 0)
             a->opt.tail = IRF_TAIL_FIT;
         else if (v && strcmp(v, "cut") == 0)
@@ -108,35 +93,21 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
     return hk_cli_usage(tool, "unknown option '%s'", s);
 }
 
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->in)
+        return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
+    a->in = s;
+    return 0;
+}
+
 /* Returns -1 to go on, or an exit code. */
 static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
     irf_options_init(&a->opt);
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->in)
-            return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
-        a->in = s;
-    }
-    return -1;
+    return hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
 }
 
 /* Copies every record through, except those irf replaces; loads (and

@@ -37,23 +37,6 @@ typedef struct args {
     double rho, g, kg, cog[3], gyr[3], scale, shift[3], draught;
 } args;
 
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 /* sign: 1 positive, 0 any finite value. */
 static int number_option(const hk_tool *tool, const char *name, const char *v, double *out,
                          int positive)
@@ -90,42 +73,56 @@ static int triple_option(const hk_tool *tool, const char *name, const char *v, d
     return 0;
 }
 
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
+    args *a = ctx;
     const char *s = argv[*i];
     if (strcmp(s, "-q") == 0 || strcmp(s, "--quiet") == 0) {
         a->quiet = 1;
         return 0;
     }
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0 : hk_cli_usage(tool, "%s needs a file name", s);
     }
-    if (is_opt(s, "--rho"))
-        return number_option(tool, "--rho", value_of(argc, argv, i, "--rho"), &a->rho, 1);
-    if (is_opt(s, "--g"))
+    if (hk_cli_is_option(s, "--rho"))
+        return number_option(tool, "--rho", hk_cli_option_value(argc, argv, i, "--rho"),
+                             &a->rho, 1);
+    if (hk_cli_is_option(s, "--g"))
         return a->have_g = 1,
-               number_option(tool, "--g", value_of(argc, argv, i, "--g"), &a->g, 1);
-    if (is_opt(s, "--kg"))
+               number_option(tool, "--g", hk_cli_option_value(argc, argv, i, "--g"), &a->g, 1);
+    if (hk_cli_is_option(s, "--kg"))
         return a->have_kg = 1,
-               number_option(tool, "--kg", value_of(argc, argv, i, "--kg"), &a->kg, 0);
-    if (is_opt(s, "--cog"))
+               number_option(tool, "--kg", hk_cli_option_value(argc, argv, i, "--kg"), &a->kg, 0);
+    if (hk_cli_is_option(s, "--cog"))
         return a->have_cog = 1,
-               triple_option(tool, "--cog", value_of(argc, argv, i, "--cog"), a->cog, 0);
-    if (is_opt(s, "--gyradius"))
+               triple_option(tool, "--cog", hk_cli_option_value(argc, argv, i, "--cog"),
+                             a->cog, 0);
+    if (hk_cli_is_option(s, "--gyradius"))
         return a->have_gyr = 1, triple_option(tool, "--gyradius",
-                                              value_of(argc, argv, i, "--gyradius"), a->gyr, 1);
-    if (is_opt(s, "--scale"))
-        return number_option(tool, "--scale", value_of(argc, argv, i, "--scale"), &a->scale, 1);
-    if (is_opt(s, "--translate"))
-        return triple_option(tool, "--translate", value_of(argc, argv, i, "--translate"),
-                             a->shift, 0);
-    if (is_opt(s, "--draught"))
+                                              hk_cli_option_value(argc, argv, i, "--gyradius"),
+                                              a->gyr, 1);
+    if (hk_cli_is_option(s, "--scale"))
+        return number_option(tool, "--scale", hk_cli_option_value(argc, argv, i, "--scale"),
+                             &a->scale, 1);
+    if (hk_cli_is_option(s, "--translate"))
+        return triple_option(tool, "--translate",
+                             hk_cli_option_value(argc, argv, i, "--translate"), a->shift, 0);
+    if (hk_cli_is_option(s, "--draught"))
         return a->have_draught = 1, number_option(tool, "--draught",
-                                                  value_of(argc, argv, i, "--draught"),
+                                                  hk_cli_option_value(argc, argv, i, "--draught"),
                                                   &a->draught, 1);
     return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->mesh)
+        return hk_cli_usage(tool, "one mesh file only ('%s' and '%s')", a->mesh, s);
+    a->mesh = s;
+    return 0;
 }
 
 /* Returns -1 to go on, or an exit code. */
@@ -135,29 +132,9 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     a->rho = 1025;
     a->g = 9.80665;
     a->scale = 1;
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->mesh)
-            return hk_cli_usage(tool, "one mesh file only ('%s' and '%s')", a->mesh, s);
-        a->mesh = s;
-    }
+    int rc = hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
+    if (rc != -1)
+        return rc;
     if (!a->mesh)
         return hk_cli_usage(tool, "no mesh file given");
     if (a->have_kg && a->have_cog)

@@ -57,23 +57,6 @@ typedef struct args {
     double dt, duration, ramp;   /* < 0: from the berth file */
 } args;
 
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 static int number(const hk_tool *tool, const char *name, const char *v, int zero_ok,
                   double *out)
 {
@@ -119,8 +102,9 @@ static int parse_decay(const hk_tool *tool, const char *v, args *a)
     return 0;
 }
 
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
+    args *a = ctx;
     if (strcmp(argv[*i], "--summary") == 0) {
         a->summary = 1;
         return 0;
@@ -129,21 +113,22 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->forces = 1;
         return 0;
     }
-    if (is_opt(argv[*i], "--radiation")) {
-        const char *v = value_of(argc, argv, i, "--radiation");
+    if (hk_cli_is_option(argv[*i], "--radiation")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--radiation");
         a->radiation = v ? moor_radiation_parse(v) : -1;
         return a->radiation >= 0 ? 0
                                  : hk_cli_usage(tool, "--radiation: expected L, K or state-space");
     }
-    if (is_opt(argv[*i], "--roll-damping")) {
-        int rc = number(tool, "--roll-damping", value_of(argc, argv, i, "--roll-damping"), 1,
+    if (hk_cli_is_option(argv[*i], "--roll-damping")) {
+        int rc = number(tool, "--roll-damping",
+                        hk_cli_option_value(argc, argv, i, "--roll-damping"), 1,
                         &a->roll_damping);
         if (!rc && !(a->roll_damping < 1))
             rc = hk_cli_usage(tool, "--roll-damping: a fraction of critical below 1");
         return rc;
     }
-    if (is_opt(argv[*i], "--decay"))
-        return parse_decay(tool, value_of(argc, argv, i, "--decay"), a);
+    if (hk_cli_is_option(argv[*i], "--decay"))
+        return parse_decay(tool, hk_cli_option_value(argc, argv, i, "--decay"), a);
     const char *s = argv[*i];
     if (strcmp(s, "-q") == 0 || strcmp(s, "--quiet") == 0) {
         a->quiet = 1;
@@ -153,25 +138,34 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->no_second_order = 1;
         return 0;
     }
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
     }
-    if (is_opt(s, "--berth")) {
-        a->berth = value_of(argc, argv, i, "--berth");
+    if (hk_cli_is_option(s, "--berth")) {
+        a->berth = hk_cli_option_value(argc, argv, i, "--berth");
         return a->berth ? 0 : hk_cli_usage(tool, "--berth needs a file name");
     }
-    if (is_opt(s, "--seed"))
-        return parse_seed(tool, value_of(argc, argv, i, "--seed"), a);
-    if (is_opt(s, "--dt"))
-        return number(tool, "--dt", value_of(argc, argv, i, "--dt"), 0, &a->dt);
-    if (is_opt(s, "--duration"))
-        return number(tool, "--duration", value_of(argc, argv, i, "--duration"), 0,
+    if (hk_cli_is_option(s, "--seed"))
+        return parse_seed(tool, hk_cli_option_value(argc, argv, i, "--seed"), a);
+    if (hk_cli_is_option(s, "--dt"))
+        return number(tool, "--dt", hk_cli_option_value(argc, argv, i, "--dt"), 0, &a->dt);
+    if (hk_cli_is_option(s, "--duration"))
+        return number(tool, "--duration", hk_cli_option_value(argc, argv, i, "--duration"), 0,
                       &a->duration);
-    if (is_opt(s, "--ramp"))
-        return number(tool, "--ramp", value_of(argc, argv, i, "--ramp"), 1, &a->ramp);
+    if (hk_cli_is_option(s, "--ramp"))
+        return number(tool, "--ramp", hk_cli_option_value(argc, argv, i, "--ramp"), 1, &a->ramp);
     return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->in)
+        return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
+    a->in = s;
+    return 0;
 }
 
 /* Returns -1 to go on, or an exit code. */
@@ -182,29 +176,9 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     a->decay_mode = -1;
     a->radiation = -1;
     a->roll_damping = -1;
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->in)
-            return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
-        a->in = s;
-    }
+    int rc = hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
+    if (rc != -1)
+        return rc;
     if (!a->berth)
         return hk_cli_usage(tool, "--berth FILE.yaml is required");
     return -1;

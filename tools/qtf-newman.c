@@ -55,23 +55,6 @@ typedef struct args {
     size_t nomega;
 } args;
 
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 /* Splits s at sep into at most max numbers; returns how many, or -1. */
 static long split_numbers(const char *s, char sep, double *v, long max)
 {
@@ -164,8 +147,9 @@ static int parse_source(const hk_tool *tool, const char *v, args *a)
     return hk_cli_usage(tool, "--source: expected drift, pressure, momentum, control or qtf");
 }
 
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
+    args *a = ctx;
     const char *s = argv[*i];
     if (strcmp(s, "-q") == 0 || strcmp(s, "--quiet") == 0) {
         a->quiet = 1;
@@ -178,24 +162,33 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
             a->matrix = s[2] == 'm' ? MATRIX_ALWAYS : MATRIX_NEVER;
         return 0;
     }
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
     }
-    if (is_opt(s, "--source"))
-        return parse_source(tool, value_of(argc, argv, i, "--source"), a);
-    if (is_opt(s, "--form"))
-        return parse_form(tool, value_of(argc, argv, i, "--form"), a);
-    if (is_opt(s, "--omega"))
-        return parse_omega(tool, value_of(argc, argv, i, "--omega"), a);
-    if (is_opt(s, "--heading")) {
-        const char *v = value_of(argc, argv, i, "--heading");
+    if (hk_cli_is_option(s, "--source"))
+        return parse_source(tool, hk_cli_option_value(argc, argv, i, "--source"), a);
+    if (hk_cli_is_option(s, "--form"))
+        return parse_form(tool, hk_cli_option_value(argc, argv, i, "--form"), a);
+    if (hk_cli_is_option(s, "--omega"))
+        return parse_omega(tool, hk_cli_option_value(argc, argv, i, "--omega"), a);
+    if (hk_cli_is_option(s, "--heading")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--heading");
         if (!v || hk_parse_double(v, &a->heading, 0) != 0)
             return hk_cli_usage(tool, "--heading needs a number of degrees");
         return 0;
     }
     return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->in)
+        return hk_cli_usage(tool, "one input stream at most ('%s' and '%s')", a->in, s);
+    a->in = s;
+    return 0;
 }
 
 static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
@@ -204,29 +197,9 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     a->form = HK_QTF_ARITHMETIC;
     a->form_name = "arithmetic";
     a->heading = NAN;
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->in)
-            return hk_cli_usage(tool, "one input stream at most ('%s' and '%s')", a->in, s);
-        a->in = s;
-    }
+    int rc = hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
+    if (rc != -1)
+        return rc;
     if (a->full && a->source)
         return hk_cli_usage(tool, "--full takes everything from hydro/qtf_diff; drop --source");
     if (a->full && strcmp(a->form_name, "arithmetic") != 0)

@@ -29,37 +29,21 @@ typedef struct args {
     hk_loft_options lo;
 } args;
 
-static const char *value_of(int argc, char **argv, int *i, const char *name)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
-{
+    args *a = ctx;
     const char *s = argv[*i];
     if (strcmp(s, "--half") == 0) {
         a->lo.half = 1;
         return 0;
     }
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0 : hk_cli_usage(tool, "%s needs a file name", s);
     }
-    if (is_opt(s, "--panels")) {
-        const char *v = value_of(argc, argv, i, "--panels");
+    if (hk_cli_is_option(s, "--panels")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--panels");
         char *end;
         long n = v ? strtol(v, &end, 10) : 0;
         if (!v || *end || n < 20 || n > 10000000)
@@ -68,8 +52,8 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->lo.panels = (size_t)n;
         return 0;
     }
-    if (is_opt(s, "--draught")) {
-        const char *v = value_of(argc, argv, i, "--draught");
+    if (hk_cli_is_option(s, "--draught")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--draught");
         if (!v || hk_parse_double(v, &a->lo.draught, 0) != 0 || !(a->lo.draught > 0))
             return hk_cli_usage(tool, "--draught: '%s' is not a positive number", v ? v : "");
         return 0;
@@ -77,34 +61,23 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
     return hk_cli_usage(tool, "unknown option '%s'", s);
 }
 
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->in)
+        return hk_cli_usage(tool, "one section file only ('%s' and '%s')", a->in, s);
+    a->in = s;
+    return 0;
+}
+
 /* Returns -1 to go on, or an exit code. */
 static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
 {
     memset(a, 0, sizeof *a);
     hk_loft_defaults(&a->lo);
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->in)
-            return hk_cli_usage(tool, "one section file only ('%s' and '%s')", a->in, s);
-        a->in = s;
-    }
+    int rc = hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
+    if (rc != -1)
+        return rc;
     if (!a->in)
         return hk_cli_usage(tool, "no section file given");
     return -1;

@@ -65,24 +65,6 @@ typedef struct args {
     hk_binning bins;
 } args;
 
-/* Option value: "--hs=2.6" or "--hs 2.6". */
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 static int number(const hk_tool *tool, const char *name, const char *v, double *out)
 {
     if (!v)
@@ -182,52 +164,53 @@ static int parse_flag(const char *s, args *a)
     return 1;
 }
 
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
+    args *a = ctx;
     const char *s = argv[*i];
-#define VALUE(name) value_of(argc, argv, i, name)
+#define VALUE(name) hk_cli_option_value(argc, argv, i, name)
     if (parse_flag(s, a))
         return 0;
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL) : VALUE("--output");
         return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
     }
-    if (is_opt(s, "--spectrum"))
+    if (hk_cli_is_option(s, "--spectrum"))
         return parse_spectrum(tool, VALUE("--spectrum"), a);
-    if (is_opt(s, "--hs"))
+    if (hk_cli_is_option(s, "--hs"))
         return positive(tool, "--hs", VALUE("--hs"), &a->sp.hs, 0);
-    if (is_opt(s, "--tp"))
+    if (hk_cli_is_option(s, "--tp"))
         return positive(tool, "--tp", VALUE("--tp"), &a->sp.tp, 0);
-    if (is_opt(s, "--t1"))
+    if (hk_cli_is_option(s, "--t1"))
         return positive(tool, "--t1", VALUE("--t1"), &a->sp.t1, 0);
-    if (is_opt(s, "--gamma"))
+    if (hk_cli_is_option(s, "--gamma"))
         return positive(tool, "--gamma", VALUE("--gamma"), &a->sp.gamma, 0);
-    if (is_opt(s, "--sigma"))
+    if (hk_cli_is_option(s, "--sigma"))
         return pair(tool, "--sigma", VALUE("--sigma"), &a->sp.sigma_a, &a->sp.sigma_b);
-    if (is_opt(s, "--depth"))
+    if (hk_cli_is_option(s, "--depth"))
         return positive(tool, "--depth", VALUE("--depth"), &a->depth, 1);
-    if (is_opt(s, "--g"))
+    if (hk_cli_is_option(s, "--g"))
         return positive(tool, "--g", VALUE("--g"), &a->g, 0);
-    if (is_opt(s, "--bins")) {
+    if (hk_cli_is_option(s, "--bins")) {
         a->have_bins = 1;
         return small_count(tool, "--bins", VALUE("--bins"), &a->bins.nbins);
     }
-    if (is_opt(s, "--range")) {
+    if (hk_cli_is_option(s, "--range")) {
         a->have_range = 1;
         return pair(tool, "--range", VALUE("--range"), &a->bins.w1, &a->bins.w2);
     }
-    if (is_opt(s, "--heading")) {
+    if (hk_cli_is_option(s, "--heading")) {
         int rc = number(tool, "--heading", VALUE("--heading"), &a->bins.heading);
         a->bins.heading = hk_heading_normalise(a->bins.heading);
         return rc;
     }
-    if (is_opt(s, "--spreading"))
+    if (hk_cli_is_option(s, "--spreading"))
         return positive(tool, "--spreading", VALUE("--spreading"), &a->bins.spreading, 0);
-    if (is_opt(s, "--directions")) {
+    if (hk_cli_is_option(s, "--directions")) {
         a->have_directions = 1;
         return small_count(tool, "--directions", VALUE("--directions"), &a->bins.ndirections);
     }
-    if (is_opt(s, "--seed"))
+    if (hk_cli_is_option(s, "--seed"))
         return count(tool, "--seed", VALUE("--seed"), &a->bins.seed);
 #undef VALUE
     return hk_cli_usage(tool, "unknown option '%s'", s);
@@ -307,6 +290,15 @@ static int check_args(const hk_tool *tool, args *a)
     return -1;
 }
 
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->in)
+        return hk_cli_usage(tool, "one input stream at most ('%s' and '%s')", a->in, s);
+    a->in = s;
+    return 0;
+}
+
 /* Returns -1 to go on, or an exit code. */
 static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
 {
@@ -314,29 +306,9 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
     hk_spectrum_init(&a->sp, 0);
     hk_binning_init(&a->bins);
     a->depth = a->g = NAN;
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->in)
-            return hk_cli_usage(tool, "one input stream at most ('%s' and '%s')", a->in, s);
-        a->in = s;
-    }
+    int rc = hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
+    if (rc != -1)
+        return rc;
     return check_args(tool, a);
 }
 

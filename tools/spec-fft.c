@@ -35,24 +35,6 @@ typedef struct args {
     size_t nnames;
 } args;
 
-/* Option value: "--segment=512" or "--segment 512". */
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 static int parse_segment(const hk_tool *tool, const char *v, size_t *n)
 {
     if (!v)
@@ -87,26 +69,29 @@ static int same_series(const char *a, const char *b)
     return strcmp(a, b) == 0;
 }
 
-static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args *a)
+static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void *ctx)
 {
+    args *a = ctx;
     const char *s = argv[*i];
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0 : hk_cli_usage(tool, "-o needs a file name");
     }
-    if (is_opt(s, "--segment"))
-        return parse_segment(tool, value_of(argc, argv, i, "--segment"), &a->opt.segment);
-    if (is_opt(s, "--overlap"))
-        return parse_overlap(tool, value_of(argc, argv, i, "--overlap"), &a->opt.overlap);
-    if (is_opt(s, "--window")) {
-        const char *v = value_of(argc, argv, i, "--window");
+    if (hk_cli_is_option(s, "--segment"))
+        return parse_segment(tool, hk_cli_option_value(argc, argv, i, "--segment"),
+                             &a->opt.segment);
+    if (hk_cli_is_option(s, "--overlap"))
+        return parse_overlap(tool, hk_cli_option_value(argc, argv, i, "--overlap"),
+                             &a->opt.overlap);
+    if (hk_cli_is_option(s, "--window")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--window");
         if (!v || hk_window_parse(v, &a->opt.window) != HK_OK)
             return hk_cli_usage(tool, "--window: expected bartlett, hann or rect");
         return 0;
     }
-    if (is_opt(s, "--record")) {
-        const char *v = value_of(argc, argv, i, "--record");
+    if (hk_cli_is_option(s, "--record")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--record");
         if (!v || !*v)
             return hk_cli_usage(tool, "--record needs a record name");
         for (size_t k = 0; k < a->nnames; k++)
@@ -116,6 +101,15 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         return 0;
     }
     return hk_cli_usage(tool, "unknown option '%s'", s);
+}
+
+static int positional(const hk_tool *tool, const char *s, void *ctx)
+{
+    args *a = ctx;
+    if (a->in)
+        return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
+    a->in = s;
+    return 0;
 }
 
 /* Returns -1 to go on, or an exit code. */
@@ -128,30 +122,7 @@ static int parse_args(const hk_tool *tool, int argc, char **argv, args *a)
         hk_cli_error(tool, "out of memory");
         return HK_EXIT_FAILURE;
     }
-    int only_paths = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *s = argv[i];
-        if (!only_paths && strcmp(s, "--help") == 0) {
-            fputs(usage_text, stdout);
-            return HK_EXIT_OK;
-        }
-        if (!only_paths && strcmp(s, "--version") == 0)
-            return hk_cli_version(tool);
-        if (!only_paths && strcmp(s, "--") == 0) {
-            only_paths = 1;
-            continue;
-        }
-        if (!only_paths && s[0] == '-' && s[1] != 0) {
-            int rc = parse_option(tool, argc, argv, &i, a);
-            if (rc)
-                return rc;
-            continue;
-        }
-        if (a->in)
-            return hk_cli_usage(tool, "more than one input ('%s' and '%s')", a->in, s);
-        a->in = s;
-    }
-    return -1;
+    return hk_cli_scan_args(tool, argc, argv, usage_text, parse_option, positional, a);
 }
 
 /* Pass-through: every input record goes out unchanged except the ones this

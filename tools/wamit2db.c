@@ -51,24 +51,6 @@ static int parse_first_column(const char *s, int *k)
     return -1;
 }
 
-/* Option value: "--rho=1025" or "--rho 1025". */
-static const char *value_of(int argc, char **argv, int *i, const char *name)
-{
-    const char *a = argv[*i];
-    size_t n = strlen(name);
-    if (strncmp(a, name, n) == 0 && a[n] == '=')
-        return a + n + 1;
-    if (strcmp(a, name) == 0 && *i + 1 < argc)
-        return argv[++*i];
-    return NULL;
-}
-
-static int is_opt(const char *a, const char *name)
-{
-    size_t n = strlen(name);
-    return strncmp(a, name, n) == 0 && (a[n] == 0 || a[n] == '=');
-}
-
 static int number_option(const hk_tool *tool, const char *name, const char *v, double *out,
                          int allow_inf)
 {
@@ -91,30 +73,32 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, args
         a->opt.conjugate = 1;
         return 0;
     }
-    if (strcmp(s, "-o") == 0 || is_opt(s, "--output")) {
+    if (strcmp(s, "-o") == 0 || hk_cli_is_option(s, "--output")) {
         a->out = strcmp(s, "-o") == 0 ? (*i + 1 < argc ? argv[++*i] : NULL)
-                                      : value_of(argc, argv, i, "--output");
+                                      : hk_cli_option_value(argc, argv, i, "--output");
         return a->out ? 0
                       : hk_cli_usage(tool, "%s needs a file name",
                                      strcmp(s, "-o") == 0 ? "-o" : "--output");
     }
-    if (is_opt(s, "--ulen"))
-        return number_option(tool, "--ulen", value_of(argc, argv, i, "--ulen"), &a->opt.ulen, 0);
-    if (is_opt(s, "--rho"))
-        return number_option(tool, "--rho", value_of(argc, argv, i, "--rho"), &a->opt.rho, 0);
-    if (is_opt(s, "--g"))
-        return number_option(tool, "--g", value_of(argc, argv, i, "--g"), &a->opt.g, 0);
-    if (is_opt(s, "--depth"))
-        return number_option(tool, "--depth", value_of(argc, argv, i, "--depth"),
+    if (hk_cli_is_option(s, "--ulen"))
+        return number_option(tool, "--ulen", hk_cli_option_value(argc, argv, i, "--ulen"),
+                             &a->opt.ulen, 0);
+    if (hk_cli_is_option(s, "--rho"))
+        return number_option(tool, "--rho", hk_cli_option_value(argc, argv, i, "--rho"),
+                             &a->opt.rho, 0);
+    if (hk_cli_is_option(s, "--g"))
+        return number_option(tool, "--g", hk_cli_option_value(argc, argv, i, "--g"), &a->opt.g, 0);
+    if (hk_cli_is_option(s, "--depth"))
+        return number_option(tool, "--depth", hk_cli_option_value(argc, argv, i, "--depth"),
                              &a->opt.depth, 1);
-    if (is_opt(s, "--first-column")) {
-        const char *v = value_of(argc, argv, i, "--first-column");
+    if (hk_cli_is_option(s, "--first-column")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--first-column");
         if (!v || parse_first_column(v, &a->opt.first_column) != 0)
             return hk_cli_usage(tool, "--first-column: expected period, omega, kl, nul or 1..4");
         return 0;
     }
-    if (is_opt(s, "--writer")) {
-        const char *v = value_of(argc, argv, i, "--writer");
+    if (hk_cli_is_option(s, "--writer")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--writer");
         if (v && strcmp(v, "wamit") == 0)
             a->opt.writer = WAMIT_BY_WAMIT;
         else if (v && strcmp(v, "hams") == 0)

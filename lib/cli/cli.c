@@ -322,3 +322,46 @@ int hk_parse_double(const char *s, double *v, int allow_inf)
     *v = d;
     return 0;
 }
+
+const char *hk_cli_option_value(int argc, char **argv, int *i, const char *name)
+{
+    const char *a = argv[*i];
+    size_t n = strlen(name);
+    if (strncmp(a, name, n) == 0 && a[n] == '=')
+        return a + n + 1;
+    if (strcmp(a, name) == 0 && *i + 1 < argc)
+        return argv[++*i];
+    return NULL;
+}
+
+int hk_cli_is_option(const char *arg, const char *name)
+{
+    size_t n = strlen(name);
+    return strncmp(arg, name, n) == 0 && (arg[n] == 0 || arg[n] == '=');
+}
+
+int hk_cli_scan_args(const hk_tool *tool, int argc, char **argv, const char *usage_text,
+                     int (*option)(const hk_tool *, int, char **, int *, void *),
+                     int (*positional)(const hk_tool *, const char *, void *), void *ctx)
+{
+    int only_paths = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!only_paths && strcmp(s, "--help") == 0) {
+            fputs(usage_text, stdout);
+            return HK_EXIT_OK;
+        }
+        if (!only_paths && strcmp(s, "--version") == 0)
+            return hk_cli_version(tool);
+        if (!only_paths && strcmp(s, "--") == 0) {
+            only_paths = 1;
+            continue;
+        }
+        int rc = !only_paths && s[0] == '-' && s[1] != 0
+                     ? option(tool, argc, argv, &i, ctx)
+                     : positional(tool, s, ctx);
+        if (rc)
+            return rc;
+    }
+    return -1;
+}

@@ -112,6 +112,29 @@ int hk_cli_write_set(const hk_tool *tool, const hdb_set *set, const char *path,
  * allow_inf; returns 0 on success. */
 int hk_parse_double(const char *s, double *v, int allow_inf);
 
+/* Option parsing.  An option with a value is accepted as "--name VALUE"
+ * or "--name=VALUE".
+ *
+ * hk_cli_option_value: if argv[*i] is "--name=VALUE", returns VALUE; if it
+ * is "--name" and another argument follows, advances *i and returns that
+ * argument; otherwise (no value, or another option) returns NULL. */
+const char *hk_cli_option_value(int argc, char **argv, int *i, const char *name);
+
+/* 1 if arg is name, alone or followed by '=' ("--dt", "--dt=0.1"), else 0. */
+int hk_cli_is_option(const char *arg, const char *name);
+
+/* The common argument loop over argv[1..argc-1].  Until a "--" argument:
+ * "--help" prints usage_text on stdout and returns HK_EXIT_OK, "--version"
+ * returns hk_cli_version(tool), and an argument that starts with '-' (but
+ * is not "-" alone) goes to option(), which may consume values by
+ * advancing *i and returns 0 to go on or an exit code.  Every other
+ * argument, and every argument after "--", goes to positional(), which
+ * returns 0 to go on or an exit code.  ctx is passed through.  Returns -1
+ * when all arguments were taken, or the first exit code. */
+int hk_cli_scan_args(const hk_tool *tool, int argc, char **argv, const char *usage_text,
+                     int (*option)(const hk_tool *, int, char **, int *, void *),
+                     int (*positional)(const hk_tool *, const char *, void *), void *ctx);
+
 #ifdef __cplusplus
 }
 #endif
