@@ -152,33 +152,6 @@ static const double *phasors(stepper *s, size_t k)
     return s->ph;
 }
 
-/* hk_slow_drift_force of lib/waves from the phasors cs [n][2]. */
-static double drift_force(int form, size_t n, const double *a, const double *cs,
-                          const double *diag, size_t stride)
-{
-    double pr = 0, pi = 0, qr = 0, qi = 0;
-    for (size_t m = 0; m < n; m++) {
-        double c = cs[2 * m], s = cs[2 * m + 1], d = diag[m * stride];
-        if (form == HK_QTF_ARITHMETIC) {
-            pr += a[m] * d * c;
-            pi += a[m] * d * s;
-            qr += a[m] * c;
-            qi += a[m] * s;
-        } else if (d > 0) {
-            double r = a[m] * sqrt(d);
-            pr += r * c;
-            pi += r * s;
-        } else if (d < 0) {
-            double r = a[m] * sqrt(-d);
-            qr += r * c;
-            qi += r * s;
-        }
-    }
-    if (form == HK_QTF_ARITHMETIC)
-        return pr * qr + pi * qi;
-    return pr * pr + pi * pi - (qr * qr + qi * qi);
-}
-
 /* X1 + X2 (unramped) at half step k from the phasors. */
 static void wave_load_k(stepper *s, size_t k, double f[6])
 {
@@ -199,7 +172,8 @@ static void wave_load_k(stepper *s, size_t k, double f[6])
     if (second) {
         double f2[6];
         for (int j = 0; j < 6; j++)
-            f2[j] = drift_force(m->drift_form, m->nwaves, m->amplitude, cs, m->drift + j, 6);
+            f2[j] = hk_slow_drift_force_phasors((hk_qtf_form)m->drift_form, m->nwaves,
+                                                m->amplitude, cs, m->drift + j, 6);
         for (int j = 0; j < 6; j++)
             f[j] += f2[j];
     }

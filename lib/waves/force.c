@@ -7,32 +7,52 @@
 #include "waves.h"
 #include "waves_internal.h"
 
+/* Adds component m (amplitude a, diagonal d, phasor c + i s) to the sums
+ * acc = {P re, P im, Q re, Q im}: arithmetic P, Q; standing P+ and P-. */
+static void add_component(hk_qtf_form form, double a, double d, double c, double s,
+                          double acc[4])
+{
+    if (form == HK_QTF_ARITHMETIC) {
+        acc[0] += a * d * c;
+        acc[1] += a * d * s;
+        acc[2] += a * c;
+        acc[3] += a * s;
+    } else if (d > 0) {
+        double r = a * sqrt(d);
+        acc[0] += r * c;
+        acc[1] += r * s;
+    } else if (d < 0) {
+        double r = a * sqrt(-d);
+        acc[2] += r * c;
+        acc[3] += r * s;
+    }
+}
+
+static double combine(hk_qtf_form form, const double acc[4])
+{
+    if (form == HK_QTF_ARITHMETIC)
+        return acc[0] * acc[2] + acc[1] * acc[3];   /* Re[P conj(Q)] */
+    return acc[0] * acc[0] + acc[1] * acc[1] - (acc[2] * acc[2] + acc[3] * acc[3]);
+}
+
 double hk_slow_drift_force(hk_qtf_form form, size_t n, const double *a, const double *omega,
                            const double *phase, const double *diag, size_t stride, double t)
 {
-    /* arithmetic: P, Q; standing: P+ (in p) and P- (in q) */
-    double pr = 0, pi = 0, qr = 0, qi = 0;
+    double acc[4] = {0, 0, 0, 0};
     for (size_t m = 0; m < n; m++) {
-        double th = omega[m] * t + phase[m], c = cos(th), s = sin(th);
-        double d = diag[m * stride];
-        if (form == HK_QTF_ARITHMETIC) {
-            pr += a[m] * d * c;
-            pi += a[m] * d * s;
-            qr += a[m] * c;
-            qi += a[m] * s;
-        } else if (d > 0) {
-            double r = a[m] * sqrt(d);
-            pr += r * c;
-            pi += r * s;
-        } else if (d < 0) {
-            double r = a[m] * sqrt(-d);
-            qr += r * c;
-            qi += r * s;
-        }
+        double th = omega[m] * t + phase[m];
+        add_component(form, a[m], diag[m * stride], cos(th), sin(th), acc);
     }
-    if (form == HK_QTF_ARITHMETIC)
-        return pr * qr + pi * qi;   /* Re[P conj(Q)] */
-    return pr * pr + pi * pi - (qr * qr + qi * qi);
+    return combine(form, acc);
+}
+
+double hk_slow_drift_force_phasors(hk_qtf_form form, size_t n, const double *a,
+                                   const double *cs, const double *diag, size_t stride)
+{
+    double acc[4] = {0, 0, 0, 0};
+    for (size_t m = 0; m < n; m++)
+        add_component(form, a[m], diag[m * stride], cs[2 * m], cs[2 * m + 1], acc);
+    return combine(form, acc);
 }
 
 /* One row of the double sum: sum_j a_j Re[T_ij e^{i(theta_i - theta_j)}]. */

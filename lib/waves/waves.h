@@ -231,6 +231,10 @@ void hk_newman_matrix(hk_qtf_form form, size_t n, size_t nm, const double *diag,
 double hk_slow_drift_force(hk_qtf_form form, size_t n, const double *a,
                            const double *omega, const double *phase,
                            const double *diag, size_t stride, double t);
+/* The same, from the phasors cs[2i] = cos theta_i, cs[2i+1] = sin theta_i,
+ * for a caller that advances them itself (the time-domain solver). */
+double hk_slow_drift_force_phasors(hk_qtf_form form, size_t n, const double *a,
+                                   const double *cs, const double *diag, size_t stride);
 
 /* The same force from a complex QTF matrix by the O(n^2) double sum
  *   F = Re sum_i sum_j a_i a_j T_ij e^{i(theta_i - theta_j)},
