@@ -554,11 +554,10 @@ static int consume_payload(hdb_reader *rd, unsigned char *dst, FILE *copy_to,
     return HK_OK;
 }
 
-int hdb_reader_load(hdb_reader *rd, hdb_record **out, hk_error *err)
+/* A record with the current header's name, type, dimensions and
+ * attributes, its payload not yet read (nor zeroed). */
+static int record_for_payload(hdb_reader *rd, hdb_record **out, hk_error *err)
 {
-    *out = NULL;
-    if (rd->state != AT_PAYLOAD)
-        return hk_fail(err, HK_EINVAL, "%s: reader used out of order", rd->label);
     hdb_record *rec;
     int rc = hdb_record_alloc(&rec, rd->info.name, rd->info.type, rd->info.ndims,
                               rd->info.dims, 0, err);
@@ -566,17 +565,41 @@ int hdb_reader_load(hdb_reader *rd, hdb_record **out, hk_error *err)
         return hk_fail_prefix(err, rc, RECFMT, RECARG);
     for (size_t i = 0; i < rd->info.nattrs && !rc; i++)
         rc = hdb_record_set_attr(rec, rd->info.attrs[i].key, rd->info.attrs[i].value, err);
-    if (!rc)
-        rc = consume_payload(rd, rec->data, NULL, NULL, err);
-    if (!rc && rec->type == HDB_TEXT && !utf8_valid(rec->data, (size_t)rec->nbytes))
-        rc = hk_fail(err, HK_EFORMAT, "%s: record %llu '%s': text is not valid UTF-8",
-                     rd->label, (unsigned long long)(rd->index - 1), rec->name);
     if (rc) {
         hdb_record_free(rec);
         return rc;
     }
+    *out = rec;
+    return HK_OK;
+}
+
+/* After the payload is in: text must be UTF-8; numbers to host order. */
+static int payload_loaded(const hdb_reader *rd, hdb_record *rec, hk_error *err)
+{
+    if (rec->type == HDB_TEXT && !utf8_valid(rec->data, (size_t)rec->nbytes))
+        return hk_fail(err, HK_EFORMAT, "%s: record %llu '%s': text is not valid UTF-8",
+                       rd->label, (unsigned long long)(rd->index - 1), rec->name);
     if (HOST_BIG_ENDIAN && rec->type != HDB_TEXT)
         swap_words(rec->data, (size_t)rec->nbytes);
+    return HK_OK;
+}
+
+int hdb_reader_load(hdb_reader *rd, hdb_record **out, hk_error *err)
+{
+    *out = NULL;
+    if (rd->state != AT_PAYLOAD)
+        return hk_fail(err, HK_EINVAL, "%s: reader used out of order", rd->label);
+    hdb_record *rec;
+    int rc = record_for_payload(rd, &rec, err);
+    if (rc)
+        return rc;
+    rc = consume_payload(rd, rec->data, NULL, NULL, err);
+    if (!rc)
+        rc = payload_loaded(rd, rec, err);
+    if (rc) {
+        hdb_record_free(rec);
+        return rc;
+    }
     *out = rec;
     return HK_OK;
 }
@@ -678,33 +701,21 @@ static int encode_header(const hdb_record *rec, unsigned char **out, size_t *out
     return HK_OK;
 }
 
-int hdb_writer_put(hdb_writer *wr, const hdb_record *rec, hk_error *err)
+/* Writes one record whose header bytes h[0..hlen) are already encoded: the
+ * header, its hash, the payload (little-endian) and the record hash. */
+static int write_framed(hdb_writer *wr, const unsigned char *h, size_t hlen,
+                        const hdb_record *rec, hk_error *err)
 {
-    if (wr->finished)
-        return hk_fail(err, HK_EINVAL, "%s: record written after the end record", wr->label);
-    if (rec->nattrs > HDB_MAX_ATTRS || hdb_type_size(rec->type) == 0 || rec->ndims < 0 ||
-        rec->ndims > HDB_MAX_DIMS || rec->nbytes != hdb_record_count(rec) * hdb_type_size(rec->type))
-        return hk_fail(err, HK_EINVAL, "record '%s': inconsistent record", rec->name);
-    if (rec->type == HDB_TEXT && !utf8_valid(rec->data, (size_t)rec->nbytes))
-        return hk_fail(err, HK_EINVAL, "record '%s': text is not valid UTF-8", rec->name);
-    unsigned char *h = NULL;
-    size_t hlen = 0;
-    int rc = encode_header(rec, &h, &hlen, err);
-    if (rc)
-        return rc;
     unsigned char hash[8];
     put64(hash, XXH64(h, hlen, 0));
     XXH64_state_t *st = XXH64_createState();
-    if (!st) {
-        free(h);
+    if (!st)
         return hk_fail(err, HK_ENOMEM, "out of memory");
-    }
     XXH64_reset(st, 0);
     XXH64_update(st, h, hlen);
-    rc = write_bytes(wr, h, hlen, err);
+    int rc = write_bytes(wr, h, hlen, err);
     if (!rc)
         rc = write_bytes(wr, hash, 8, err);
-    free(h);
     if (!HOST_BIG_ENDIAN || rec->type == HDB_TEXT) {
         XXH64_update(st, rec->data, (size_t)rec->nbytes);
         if (!rc)
@@ -729,43 +740,41 @@ int hdb_writer_put(hdb_writer *wr, const hdb_record *rec, hk_error *err)
     return rc;
 }
 
+int hdb_writer_put(hdb_writer *wr, const hdb_record *rec, hk_error *err)
+{
+    if (wr->finished)
+        return hk_fail(err, HK_EINVAL, "%s: record written after the end record", wr->label);
+    if (rec->nattrs > HDB_MAX_ATTRS || hdb_type_size(rec->type) == 0 || rec->ndims < 0 ||
+        rec->ndims > HDB_MAX_DIMS || rec->nbytes != hdb_record_count(rec) * hdb_type_size(rec->type))
+        return hk_fail(err, HK_EINVAL, "record '%s': inconsistent record", rec->name);
+    if (rec->type == HDB_TEXT && !utf8_valid(rec->data, (size_t)rec->nbytes))
+        return hk_fail(err, HK_EINVAL, "record '%s': text is not valid UTF-8", rec->name);
+    unsigned char *h = NULL;
+    size_t hlen = 0;
+    int rc = encode_header(rec, &h, &hlen, err);
+    if (rc)
+        return rc;
+    rc = write_framed(wr, h, hlen, rec, err);
+    free(h);
+    return rc;
+}
+
 /* Pass-through of a text record: loaded and checked like any text, then
  * written with the same header bytes, so the copy is still byte for byte. */
 static int copy_text(hdb_reader *rd, hdb_writer *wr, hk_error *err)
 {
-    unsigned char *hdr = malloc(rd->hdr_len);
+    size_t hlen = rd->hdr_len;
+    unsigned char *hdr = malloc(hlen);
     if (!hdr)
         return hk_fail(err, HK_ENOMEM, "out of memory");
-    size_t hlen = rd->hdr_len;
-    memcpy(hdr, rd->hdr, hlen);
+    memcpy(hdr, rd->hdr, hlen);   /* the load moves the reader on */
     hdb_record *rec;
     int rc = hdb_reader_load(rd, &rec, err);
-    if (rc) {
-        free(hdr);
-        return rc;
-    }
-    unsigned char hash[8];
-    put64(hash, XXH64(hdr, hlen, 0));
-    rc = write_bytes(wr, hdr, hlen, err);
-    if (!rc)
-        rc = write_bytes(wr, hash, 8, err);
-    if (!rc)
-        rc = write_bytes(wr, rec->data, (size_t)rec->nbytes, err);
-    XXH64_state_t *st = rc ? NULL : XXH64_createState();
-    if (!rc && !st)
-        rc = hk_fail(err, HK_ENOMEM, "out of memory");
     if (!rc) {
-        XXH64_reset(st, 0);
-        XXH64_update(st, hdr, hlen);
-        XXH64_update(st, rec->data, (size_t)rec->nbytes);
-        put64(hash, XXH64_digest(st));
-        rc = write_bytes(wr, hash, 8, err);
+        rc = write_framed(wr, hdr, hlen, rec, err);
+        hdb_record_free(rec);
     }
-    XXH64_freeState(st);
     free(hdr);
-    hdb_record_free(rec);
-    if (!rc)
-        wr->count++;
     return rc;
 }
 
@@ -793,12 +802,9 @@ int hdb_reader_load_copy(hdb_reader *rd, hdb_writer *wr, hdb_record **out, hk_er
     if (rd->state != AT_PAYLOAD)
         return hk_fail(err, HK_EINVAL, "%s: reader used out of order", rd->label);
     hdb_record *rec;
-    int rc = hdb_record_alloc(&rec, rd->info.name, rd->info.type, rd->info.ndims,
-                              rd->info.dims, 0, err);
+    int rc = record_for_payload(rd, &rec, err);
     if (rc)
-        return hk_fail_prefix(err, rc, RECFMT, RECARG);
-    for (size_t i = 0; i < rd->info.nattrs && !rc; i++)
-        rc = hdb_record_set_attr(rec, rd->info.attrs[i].key, rd->info.attrs[i].value, err);
+        return rc;
     unsigned char hash[8];
     put64(hash, XXH64(rd->hdr, rd->hdr_len, 0));
     if (!rc)
@@ -808,15 +814,12 @@ int hdb_reader_load_copy(hdb_reader *rd, hdb_writer *wr, hdb_record **out, hk_er
     /* one read of the payload: into memory and out again, hashed once */
     if (!rc)
         rc = consume_payload(rd, rec->data, wr->fp, wr->label, err);
-    if (!rc && rec->type == HDB_TEXT && !utf8_valid(rec->data, (size_t)rec->nbytes))
-        rc = hk_fail(err, HK_EFORMAT, "%s: record %llu '%s': text is not valid UTF-8",
-                     rd->label, (unsigned long long)(rd->index - 1), rec->name);
+    if (!rc)
+        rc = payload_loaded(rd, rec, err);
     if (rc) {
         hdb_record_free(rec);
         return rc;
     }
-    if (HOST_BIG_ENDIAN && rec->type != HDB_TEXT)
-        swap_words(rec->data, (size_t)rec->nbytes);
     wr->count++;
     *out = rec;
     return HK_OK;
