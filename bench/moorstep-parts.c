@@ -3,11 +3,21 @@
  * building the model, the static equilibrium, the time stepping (moor_run,
  * best of RUNS), the records and statistics, and writing the stream to
  * /dev/null.  Prints "part seconds" lines; "stepping_cpu" is the best
- * process CPU time of the stepping (a check on a loaded machine). */
+ * process CPU time of the stepping (a check on a loaded machine).
+ *
+ * moorstep-parts --run RUNS PROGRAM [ARG...] -- the whole tool: the best of
+ * RUNS wall times of running PROGRAM (fork, exec, wait; output to
+ * /dev/null) and the best CPU time of the child, as "wall" and "cpu"
+ * lines.  A shell's date(1) around the command would also count the start
+ * of date itself (some milliseconds where processes start slowly). */
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "hdb.h"
 #include "moor.h"
@@ -30,10 +40,54 @@ static int fail(const hk_error *err)
     return 1;
 }
 
+static double child_cpu(void)
+{
+    struct rusage ru;
+    getrusage(RUSAGE_CHILDREN, &ru);
+    return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
+           (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
+/* --run RUNS PROGRAM [ARG...] */
+static int run_program(int runs, char **argv)
+{
+    double best = 1e30, best_cpu = 1e30;
+    for (int i = 0; i < (runs > 0 ? runs : 1); i++) {
+        double c = child_cpu(), s = now();
+        pid_t pid = fork();
+        if (pid < 0) {
+            perror("moorstep-parts: fork");
+            return 1;
+        }
+        if (pid == 0) {
+            int fd = open("/dev/null", O_WRONLY);
+            if (fd >= 0) {
+                dup2(fd, STDOUT_FILENO);
+                dup2(fd, STDERR_FILENO);
+            }
+            execvp(argv[0], argv);
+            _exit(127);
+        }
+        int status;
+        if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status)) {
+            fprintf(stderr, "moorstep-parts: %s failed\n", argv[0]);
+            return 1;
+        }
+        double e = now() - s, ec = child_cpu() - c;
+        best = e < best ? e : best;
+        best_cpu = ec < best_cpu ? ec : best_cpu;
+    }
+    printf("wall %.5f\ncpu %.5f\n", best, best_cpu);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc >= 4 && strcmp(argv[1], "--run") == 0)
+        return run_program(atoi(argv[2]), argv + 3);
     if (argc < 3 || argc > 5) {
-        fprintf(stderr, "usage: moorstep-parts BERTH IN [L|K|state-space [RUNS]]\n");
+        fprintf(stderr, "usage: moorstep-parts BERTH IN [L|K|state-space [RUNS]]\n"
+                        "       moorstep-parts --run RUNS PROGRAM [ARG...]\n");
         return 2;
     }
     int runs = argc > 4 ? atoi(argv[4]) : 5;

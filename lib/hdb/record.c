@@ -4,8 +4,10 @@
 #include "hdb_internal.h"
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -124,6 +126,30 @@ uint64_t hdb_record_count(const hdb_record *rec)
 #define HUGE_PAYLOAD ((size_t)2 << 20)
 #define HUGE_ALIGN ((size_t)2 << 20)
 
+/* Payloads of PREFAULT bytes or more have their whole pages made present
+ * in one call before they are written (MADV_POPULATE_WRITE, Linux 5.14;
+ * elsewhere nothing): one page fault per 4 KiB page costs more than
+ * reading the bytes where faults are slow. */
+#define PREFAULT ((size_t)64 << 10)
+
+static void prefault(unsigned char *p, size_t n)
+{
+#ifdef MADV_POPULATE_WRITE
+    if (n < PREFAULT)
+        return;
+    long page = sysconf(_SC_PAGESIZE);
+    if (page <= 0)
+        return;
+    uintptr_t a = ((uintptr_t)p + (uintptr_t)page - 1) / (uintptr_t)page * (uintptr_t)page;
+    uintptr_t b = ((uintptr_t)p + n) / (uintptr_t)page * (uintptr_t)page;
+    if (b > a)
+        madvise((void *)a, b - a, MADV_POPULATE_WRITE);   /* a hint only */
+#else
+    (void)p;
+    (void)n;
+#endif
+}
+
 static void *payload_alloc(size_t nbytes, int zero)
 {
     unsigned char *p = NULL;
@@ -144,6 +170,7 @@ static void *payload_alloc(size_t nbytes, int zero)
     }
     if (!p)
         return NULL;
+    prefault(p, nbytes + 1);
     if (zero)
         memset(p, 0, nbytes + 1);
     else

@@ -9,6 +9,10 @@ target_link_libraries(hk_moor PUBLIC hk_waves hk_hdb PkgConfig::FYAML m)
 # The per-step kernels (the state-space update, the stage loads) are short
 # element-wise loops over arrays: let the compiler vectorise them whatever
 # the build type (-O3 does not reorder sums: the results stay the same).
+# The state-space update also runs in 256-bit vectors where the processor
+# has them (ssadvance.c): no contraction into fused multiply-adds there, so
+# that both paths give the same numbers with any compiler default.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(ssadvance.c step.c PROPERTIES COMPILE_OPTIONS "-O3")
+  set_source_files_properties(step.c PROPERTIES COMPILE_OPTIONS "-O3")
+  set_source_files_properties(ssadvance.c PROPERTIES COMPILE_OPTIONS "-O3;-ffp-contract=off")
 endif()

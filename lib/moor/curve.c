@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "moor.h"
+#include "moor_internal.h"
 
 static double sign_of(double v)
 {
@@ -80,33 +81,9 @@ double moor_curve_eval(const moor_curve *c, double d, double *df)
             *df = c->k;
         return c->k * d;
     }
-    size_t n = c->n;
-    if (d >= c->d[n - 1]) {
-        double k = (c->f[n - 1] - c->f[n - 2]) / (c->d[n - 1] - c->d[n - 2]);
-        if (df)
-            *df = k;
-        return c->f[n - 1] + k * (d - c->d[n - 1]);
-    }
-    /* lo = the last point at or below d (lo <= n - 2): a search by powers of
-     * two without unpredictable branches (the curve is evaluated several
-     * times per time step) */
-    size_t lo = 0, step = 1;
-    while (2 * step < n - 1)
-        step *= 2;
-    for (; step; step /= 2) {
-        size_t t = lo + step;
-        lo = t < n - 1 && c->d[t] <= d ? t : lo;
-    }
-    size_t hi = lo + 1;
-    double h = c->d[hi] - c->d[lo], s = (d - c->d[lo]) / h;
-    double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-    double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-    if (df) {
-        double g00 = 6 * s * s - 6 * s, g10 = 3 * s * s - 4 * s + 1;
-        double g01 = -g00, g11 = 3 * s * s - 2 * s;
-        *df = (g00 * c->f[lo] + g01 * c->f[hi]) / h + g10 * c->slope[lo] + g11 * c->slope[hi];
-    }
-    return h00 * c->f[lo] + h10 * h * c->slope[lo] + h01 * c->f[hi] + h11 * h * c->slope[hi];
+    if (d >= c->d[c->n - 1])
+        return moor_curve_beyond(c, d, df);
+    return moor_curve_hermite(c, moor_curve_segment(c, d), d, df);
 }
 
 double moor_curve_inverse(const moor_curve *c, double f)

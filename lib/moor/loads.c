@@ -22,18 +22,18 @@ void moor_rotation(const double angle[3], double R[9])
 }
 
 /* Where the body point p (earth coordinates at zero motion) is; arm = its
- * offset from the displaced reference point. */
-static void body_point(const double R[9], const double ref[3], const double x[6],
-                       const double p[3], double pos[3], double arm[3])
+ * offset from the displaced reference point; rx = ref + x. */
+static inline void body_point(const double R[9], const double ref[3], const double rx[3],
+                              const double p[3], double pos[3], double arm[3])
 {
     double r[3] = {p[0] - ref[0], p[1] - ref[1], p[2] - ref[2]};
     for (int i = 0; i < 3; i++) {
         arm[i] = R[3 * i] * r[0] + R[3 * i + 1] * r[1] + R[3 * i + 2] * r[2];
-        pos[i] = ref[i] + x[i] + arm[i];
+        pos[i] = rx[i] + arm[i];
     }
 }
 
-static void add_point_force(double f[6], const double arm[3], const double F[3])
+static inline void add_point_force(double f[6], const double arm[3], const double F[3])
 {
     f[0] += F[0];
     f[1] += F[1];
@@ -43,43 +43,91 @@ static void add_point_force(double f[6], const double arm[3], const double F[3])
     f[5] += arm[0] * F[1] - arm[1] * F[0];
 }
 
-static double line_load(const moor_line *l, const double R[9], const double ref[3],
-                        const double x[6], int fixed, int released, double f[6])
+/* The lines in batches of LINE_BATCH: the geometry of every line of a
+ * batch, then their tensions, then their forces, so that the square roots
+ * and divisions of different lines overlap (the same operations as
+ * body_point and add_point_force, the forces added line by line). */
+#define LINE_BATCH 8
+
+typedef struct line_batch {
+    double arm[LINE_BATCH][3], d[LINE_BATCH][3], len[LINE_BATCH], T[LINE_BATCH];
+} line_batch;
+
+/* Lines i0 .. i0 + n - 1 (n <= LINE_BATCH): tensions into tension (if not
+ * NULL), forces and moments added into f. */
+static void line_loads(const moor_berth *b, size_t i0, size_t n, const double R[9],
+                       const double ref[3], const double rx[3], const unsigned char *broken,
+                       int fixed, size_t *seg, double f[6], double *tension)
 {
-    if (released)
-        return 0;
-    double pos[3], arm[3];
-    body_point(R, ref, x, l->ship, pos, arm);
-    double d[3] = {l->shore[0] - pos[0], l->shore[1] - pos[1], l->shore[2] - pos[2]};
-    double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    double T = len > 0 ? moor_curve_eval(&l->curve, len - l->length0, NULL) : 0;
-    if (fixed && l->pretension > 0)
-        T = l->pretension;
-    if (T > 0) {
-        double q = T / len, F[3] = {q * d[0], q * d[1], q * d[2]};
-        add_point_force(f, arm, F);
+    line_batch lb;
+    for (size_t k = 0; k < n; k++) {
+        const moor_line *l = &b->lines[i0 + k];
+        double r0 = l->ship[0] - ref[0], r1 = l->ship[1] - ref[1], r2 = l->ship[2] - ref[2];
+        double *a = lb.arm[k], *d = lb.d[k];
+        a[0] = R[0] * r0 + R[1] * r1 + R[2] * r2;
+        a[1] = R[3] * r0 + R[4] * r1 + R[5] * r2;
+        a[2] = R[6] * r0 + R[7] * r1 + R[8] * r2;
+        d[0] = l->shore[0] - (rx[0] + a[0]);
+        d[1] = l->shore[1] - (rx[1] + a[1]);
+        d[2] = l->shore[2] - (rx[2] + a[2]);
+        lb.len[k] = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     }
-    return T;
+    for (size_t k = 0; k < n; k++) {
+        size_t i = i0 + k;
+        const moor_line *l = &b->lines[i];
+        double len = lb.len[k], T = 0;
+        if (len > 0)
+            T = seg ? moor_curve_eval_from(&l->curve, len - l->length0, seg + i)
+                    : moor_curve_eval(&l->curve, len - l->length0, NULL);
+        if (fixed && l->pretension > 0)
+            T = l->pretension;
+        if (broken && broken[i] && l->release_on_break)
+            T = 0;
+        lb.T[k] = T;
+        if (tension)
+            tension[i] = T;
+    }
+    for (size_t k = 0; k < n; k++) {
+        double T = lb.T[k];
+        if (T > 0) {
+            const double *a = lb.arm[k], *d = lb.d[k];
+            double q = T / lb.len[k], F0 = q * d[0], F1 = q * d[1], F2 = q * d[2];
+            f[0] += F0;
+            f[1] += F1;
+            f[2] += F2;
+            f[3] += a[1] * F2 - a[2] * F1;
+            f[4] += a[2] * F0 - a[0] * F2;
+            f[5] += a[0] * F1 - a[1] * F0;
+        }
+    }
 }
 
-/* Velocity of the body point at arm: x'_1..3 + omega x arm, omega the
- * angular velocity of R = Rz(yaw) Ry(pitch) Rx(roll) in earth axes. */
-static void point_velocity(const double x[6], const double v[6], const double arm[3],
-                           double out[3])
+/* The angular velocity of R = Rz(yaw) Ry(pitch) Rx(roll) in earth axes. */
+static void angular_velocity(const double x[6], const double v[6], double w[3])
 {
     double cp = cos(x[4]), sp = sin(x[4]), cy = cos(x[5]), sy = sin(x[5]);
-    double w[3] = {v[3] * cy * cp - v[4] * sy, v[3] * sy * cp + v[4] * cy, v[5] - v[3] * sp};
+    w[0] = v[3] * cy * cp - v[4] * sy;
+    w[1] = v[3] * sy * cp + v[4] * cy;
+    w[2] = v[5] - v[3] * sp;
+}
+
+/* Velocity of the body point at arm: x'_1..3 + omega x arm. */
+static void point_velocity(const double v[6], const double w[3], const double arm[3],
+                           double out[3])
+{
     out[0] = v[0] + w[1] * arm[2] - w[2] * arm[1];
     out[1] = v[1] + w[2] * arm[0] - w[0] * arm[2];
     out[2] = v[2] + w[0] * arm[1] - w[1] * arm[0];
 }
 
+/* The normal force of fender fd; w: the angular velocity (read with v). */
 static double fender_load(const moor_fender *fd, const double R[9], const double ref[3],
-                          const double x[6], const double *v, double f[6], double fric[3])
+                          const double rx[3], const double *v, const double *w, double f[6],
+                          double fric[3])
 {
     double pos[3], arm[3];
     const double *n = fd->normal;
-    body_point(R, ref, x, fd->contact, pos, arm);
+    body_point(R, ref, rx, fd->contact, pos, arm);
     double s = (pos[0] - fd->face[0]) * n[0] + (pos[1] - fd->face[1]) * n[1] +
                (pos[2] - fd->face[2]) * n[2];
     double N = moor_curve_eval(&fd->curve, -s, NULL);
@@ -88,7 +136,7 @@ static double fender_load(const moor_fender *fd, const double R[9], const double
         return N;
     double vp[3] = {0, 0, 0};
     if (v && (fd->friction > 0 || fd->hysteresis > 0))
-        point_velocity(x, v, arm, vp);
+        point_velocity(v, w, arm, vp);
     double vn = vp[0] * n[0] + vp[1] * n[1] + vp[2] * n[2];
     if (fd->hysteresis > 0 && vn > 0)   /* the ship moves away: unloading */
         N *= 1 - fd->hysteresis;
@@ -127,23 +175,31 @@ void moor_berth_loads(const moor_berth *b, const double ref[3], const double x[6
 
 static void loads_rotated(const moor_berth *b, const double ref[3], const double x[6],
                           const double R[9], const double *v, const unsigned char *broken,
-                          int fixed, double f[6], double *tension, double *fender_force,
-                          double *friction)
+                          int fixed, size_t *seg, double f[6], double *tension,
+                          double *fender_force, double *friction)
 {
-    for (size_t i = 0; i < b->nlines; i++) {
-        int released = broken && broken[i] && b->lines[i].release_on_break;
-        double T = line_load(&b->lines[i], R, ref, x, fixed, released, f);
-        if (tension)
-            tension[i] = T;
-    }
+    double rx[3] = {ref[0] + x[0], ref[1] + x[1], ref[2] + x[2]}, g[6];
+    memcpy(g, f, sizeof g);   /* in registers over the lines and fenders */
+    for (size_t i = 0; i < b->nlines; i += LINE_BATCH)
+        line_loads(b, i, b->nlines - i < LINE_BATCH ? b->nlines - i : LINE_BATCH, R, ref, rx,
+                   broken, fixed, seg, g, tension);
+    /* the angular velocity, once, when a fender's friction or hysteresis
+     * needs the contact points' velocity */
+    double w[3] = {0, 0, 0};
+    int need_w = 0;
+    for (size_t i = 0; v && i < b->nfenders; i++)
+        need_w |= b->fenders[i].friction > 0 || b->fenders[i].hysteresis > 0;
+    if (need_w)
+        angular_velocity(x, v, w);
     for (size_t i = 0; i < b->nfenders; i++) {
         double fr[3];
-        double N = fender_load(&b->fenders[i], R, ref, x, v, f, fr);
+        double N = fender_load(&b->fenders[i], R, ref, rx, v, w, g, fr);
         if (fender_force)
             fender_force[i] = N;
         if (friction)
             memcpy(friction + 3 * i, fr, sizeof fr);
     }
+    memcpy(f, g, sizeof g);
 }
 
 static void loads(const moor_berth *b, const double ref[3], const double x[6],
@@ -152,15 +208,15 @@ static void loads(const moor_berth *b, const double ref[3], const double x[6],
 {
     double R[9];
     moor_rotation(x + 3, R);
-    loads_rotated(b, ref, x, R, v, broken, fixed, f, tension, fender_force, friction);
+    loads_rotated(b, ref, x, R, v, broken, fixed, NULL, f, tension, fender_force, friction);
 }
 
 void moor_berth_loads_rotated(const moor_berth *b, const double ref[3], const double x[6],
                               const double R[9], const double v[6],
-                              const unsigned char *broken, double f[6], double *tension,
-                              double *fender_force, double *friction)
+                              const unsigned char *broken, size_t *seg, double f[6],
+                              double *tension, double *fender_force, double *friction)
 {
-    loads_rotated(b, ref, x, R, v, broken, 0, f, tension, fender_force, friction);
+    loads_rotated(b, ref, x, R, v, broken, 0, seg, f, tension, fender_force, friction);
 }
 
 void moor_berth_loads_fixed(const moor_berth *b, const double ref[3], const double x[6],
@@ -184,8 +240,8 @@ double moor_berth_retension(moor_berth *b, const double ref[3], const double x[6
         moor_line *l = &b->lines[i];
         if (!(l->pretension > 0))
             continue;
-        double pos[3], arm[3];
-        body_point(R, ref, x, l->ship, pos, arm);
+        double pos[3], arm[3], rx[3] = {ref[0] + x[0], ref[1] + x[1], ref[2] + x[2]};
+        body_point(R, ref, rx, l->ship, pos, arm);
         double len = hypot(hypot(l->shore[0] - pos[0], l->shore[1] - pos[1]),
                            l->shore[2] - pos[2]);
         double l0 = len - moor_curve_inverse(&l->curve, l->pretension);

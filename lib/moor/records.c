@@ -16,13 +16,22 @@ static int put_array_take(hdb_set *out, const char *name, int ndims, const uint6
                           const char *desc, hk_error *err)
 {
     hdb_record *r;
-    int rc = hdb_record_new(&r, name, HDB_F64, ndims, dims, err);
+    int move = take && *take == data && data && ndims > 0;
+    /* a record to move into is made empty (no zeroed payload of the
+     * history's size, megabytes of fresh pages) and then given the array */
+    uint64_t d[HDB_MAX_DIMS];
+    memcpy(d, dims, (size_t)ndims * sizeof *d);
+    if (move)
+        d[0] = 0;
+    int rc = hdb_record_new(&r, name, HDB_F64, ndims, d, err);
     if (rc)
         return rc;
-    if (take && *take == data && data) {
+    if (move) {
         free(r->data);
         r->data = *take;
         *take = NULL;
+        r->dims[0] = dims[0];
+        r->nbytes = hdb_record_count(r) * sizeof(double);
     } else {
         memcpy(r->data, data, r->nbytes);
     }

@@ -20,7 +20,10 @@
  * derivative; in exact arithmetic the same numbers as the stage-by-stage
  * RK4.  a is in real modal form (1 x 1 and 2 x 2 diagonal blocks, checked
  * by moor_model_load), so every matrix above is too and R is kept as a
- * band. */
+ * band; with each 2 x 2 block on a pair of slots, row r of R has its
+ * diagonal and one coefficient on z[r ^ 1].  The coefficients lie in
+ * blocks of MOOR_SS_LANES states (moor_internal.h), and the update of z
+ * forms the next step's four outputs as it goes (ssadvance.c). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,13 +39,16 @@ size_t moor_ss_block(const double *a, size_t order, size_t p)
 
 void moor_ss_prop_free(moor_ss_prop *sp)
 {
-    free(sp->g);
-    free(sp->p);
-    free(sp->rlo);
-    free(sp->rdi);
-    free(sp->rup);
+    free(sp->coef);
     free(sp->zbuf);
     memset(sp, 0, sizeof *sp);
+}
+
+/* Coefficient c (0 R diagonal, 1 R pair, 2 + s p_s, 6 + s g_s) of slot r. */
+static double *coef(moor_ss_prop *sp, size_t r, int c)
+{
+    size_t L = MOOR_SS_LANES;
+    return sp->coef + (r / L * MOOR_SS_NCOEF + (size_t)c) * L + r % L;
 }
 
 /* C = A B, k x k row-major (k = 1 or 2). */
@@ -67,8 +73,8 @@ static void poly(size_t k, double Hp[5][4], const double w[5], double *out)
     }
 }
 
-/* One block of size k at state r (global) of an entry with input weights
- * b, output weights c, state matrix a (the block's k x k part in ak). */
+/* One block of size k at slot r of an entry with input weights b, output
+ * weights c, state matrix a (the block's k x k part in ak). */
 static void block_prop(moor_ss_prop *sp, size_t k, size_t r, const double *ak, const double *b,
                        const double *c, double dt, double q[3])
 {
@@ -84,7 +90,6 @@ static void block_prop(moor_ss_prop *sp, size_t k, size_t r, const double *ak, c
     static const double wp[4][5] = {{1, 1, 0.5, 0.25, 0}, {2, 1, 0.5, 0, 0}, {2, 1, 0, 0, 0},
                                     {1, 0, 0, 0, 0}};
     static const double wr[5] = {1, 1, 1.0 / 2, 1.0 / 6, 1.0 / 24};
-    size_t nss = sp->nss;
     double M[4];
     for (int s = 0; s < 4; s++) {
         poly(k, Hp, wg[s], M);   /* g_s = c M_s (a row) */
@@ -92,23 +97,21 @@ static void block_prop(moor_ss_prop *sp, size_t k, size_t r, const double *ak, c
             double v = 0;
             for (size_t i = 0; i < k; i++)
                 v += c[i] * M[i * k + j];
-            sp->g[4 * (r + j) + (size_t)s] = v;
+            *coef(sp, r + j, 6 + s) = v;
         }
         poly(k, Hp, wp[s], M);   /* p_s = (dt/6) N_s b (a column) */
         for (size_t i = 0; i < k; i++) {
             double v = 0;
             for (size_t j = 0; j < k; j++)
                 v += M[i * k + j] * b[j];
-            sp->p[(size_t)s * nss + r + i] = dt / 6 * v;
+            *coef(sp, r + i, 2 + s) = dt / 6 * v;
         }
     }
     poly(k, Hp, wr, M);
     for (size_t i = 0; i < k; i++) {
-        sp->rdi[r + i] = M[i * k + i];
-        if (i + 1 < k) {
-            sp->rup[r + i] = M[i * k + i + 1];
-            sp->rlo[r + i + 1] = M[(i + 1) * k + i];
-        }
+        *coef(sp, r + i, 0) = M[i * k + i];
+        if (k == 2)
+            *coef(sp, r + i, 1) = M[i * k + 1 - i];
     }
     for (int n = 0; n < 3; n++)   /* c H^n b */
         for (size_t i = 0; i < k; i++)
@@ -116,103 +119,84 @@ static void block_prop(moor_ss_prop *sp, size_t k, size_t r, const double *ak, c
                 q[n] += c[i] * Hp[n][i * k + j] * b[j];
 }
 
+/* The blocks of entry e (order o, states from ss_a A of the entry):
+ * the 2 x 2 blocks first, on pairs of slots from slot r, then the 1 x 1. */
+static void entry_prop(moor_ss_prop *sp, const moor_model *m, int e, const double *A,
+                       size_t r, double dt, double q[3])
+{
+    size_t o = (size_t)m->ss_order[e], off = m->ss_offset[e], next = r;
+    for (size_t pass = 2; pass > 0; pass--)
+        for (size_t p = 0; p < o;) {
+            size_t k = moor_ss_block(A, o, p);
+            if (k == pass) {
+                double ak[4];
+                for (size_t i = 0; i < k; i++)
+                    for (size_t j = 0; j < k; j++)
+                        ak[i * k + j] = A[(p + i) * o + p + j];
+                block_prop(sp, k, next, ak, m->ss_b + off + p, m->ss_c + off + p, dt, q);
+                next += k;
+            }
+            p += k;
+        }
+}
+
 int moor_ss_prop_init(moor_ss_prop *sp, const moor_model *m, double dt, hk_error *err)
 {
     memset(sp, 0, sizeof *sp);
-    /* the states grouped by the mode whose velocity drives them, so that
-     * the update is one loop per mode */
-    size_t pos = 0;
-    for (int j = 0; j < 6; j++) {
-        sp->group[j] = pos;
-        for (int i = 0; i < 6; i++) {
-            sp->off[6 * i + j] = pos;
-            pos += (size_t)m->ss_order[6 * i + j];
+    /* the entries with states in ascending 6 i + j (so by output mode), each
+     * on its own blocks */
+    size_t L = MOOR_SS_LANES, pos = 0, slot[36] = {0};
+    for (int e = 0; e < 36; e++) {
+        if (e % 6 == 0)
+            sp->mode_first[e / 6] = sp->nentries;
+        if (m->ss_order[e] > 0) {
+            int k = sp->nentries++;
+            sp->entry_j[k] = (unsigned char)(e % 6);
+            sp->first[k] = slot[e] = pos;
+            size_t o = (size_t)m->ss_order[e];
+            pos += (o + L - 1) / L * L;
+            sp->nss += o;
         }
     }
-    sp->group[6] = pos;
-    for (int e = 0; e < 36; e++)
-        if (m->ss_order[e] > 0) {
-            sp->entry_i[sp->nentries] = (unsigned char)(e / 6);
-            sp->entry_j[sp->nentries] = (unsigned char)(e % 6);
-            sp->entries[sp->nentries++] = (unsigned char)e;
-        }
-    size_t nss = sp->nss = pos, n1 = nss ? nss : 1;
-    sp->g = calloc(4 * n1, sizeof *sp->g);
-    sp->p = calloc(4 * n1, sizeof *sp->p);
-    sp->rlo = calloc(n1, sizeof *sp->rlo);
-    sp->rdi = calloc(n1, sizeof *sp->rdi);
-    sp->rup = calloc(n1, sizeof *sp->rup);
-    sp->zbuf = calloc(2 * (nss + 2), sizeof *sp->zbuf);
-    if (!sp->g || !sp->p || !sp->rlo || !sp->rdi || !sp->rup || !sp->zbuf) {
+    sp->mode_first[6] = sp->nentries;
+    sp->first[sp->nentries] = pos;
+    size_t ns = sp->nslot = pos;
+    sp->coef = calloc((ns ? ns : 1) * MOOR_SS_NCOEF, sizeof *sp->coef);
+    sp->zbuf = calloc(2 * (ns ? ns : 1), sizeof *sp->zbuf);
+    if (!sp->coef || !sp->zbuf) {
         moor_ss_prop_free(sp);
         return hk_fail(err, HK_ENOMEM, "out of memory for the state-space model");
     }
-    sp->z = sp->zbuf + 1;
+    sp->z = sp->zbuf;
+    sp->wide = moor_ss_wide_available();
     const double *A = m->ss_a;
     double q[3][36] = {{0}};
     for (int e = 0; e < 36; e++) {
-        size_t o = (size_t)m->ss_order[e], off = m->ss_offset[e];
-        for (size_t p = 0; p < o;) {
-            size_t k = moor_ss_block(A, o, p);
-            double ak[4];
-            for (size_t i = 0; i < k; i++)
-                for (size_t j = 0; j < k; j++)
-                    ak[i * k + j] = A[(p + i) * o + p + j];
-            double qe[3] = {0, 0, 0};
-            block_prop(sp, k, sp->off[e] + p, ak, m->ss_b + off + p, m->ss_c + off + p, dt,
-                       qe);
-            for (int n = 0; n < 3; n++)
-                q[n][e] += qe[n];
-            p += k;
-        }
+        size_t o = (size_t)m->ss_order[e];
+        double qe[3] = {0, 0, 0};
+        if (o)
+            entry_prop(sp, m, e, A, slot[e], dt, qe);
+        for (int n = 0; n < 3; n++)
+            q[n][e] = qe[n];
         A += o * o;
     }
     /* the stage-velocity terms of the outputs: stage 2 (dt/2) q0 v1; stage 3
-     * (dt/4) q1 v1 + (dt/2) q0 v2; stage 4 (dt/4) q2 v1 + (dt/2) q1 v2 + dt q0 v3 */
+     * (dt/4) q1 v1 + (dt/2) q0 v2; stage 4 (dt/4) q2 v1 + (dt/2) q1 v2 + dt q0 v3;
+     * [term][j][i], zero for the entries without states */
     for (int e = 0; e < 36; e++) {
-        sp->s[0][e] = 0.5 * dt * q[0][e];
-        sp->s[1][e] = 0.25 * dt * q[1][e];
-        sp->s[2][e] = 0.5 * dt * q[0][e];
-        sp->s[3][e] = 0.25 * dt * q[2][e];
-        sp->s[4][e] = 0.5 * dt * q[1][e];
-        sp->s[5][e] = dt * q[0][e];
+        int i = e / 6, j = e % 6;
+        sp->s[0][j][i] = 0.5 * dt * q[0][e];
+        sp->s[1][j][i] = 0.25 * dt * q[1][e];
+        sp->s[2][j][i] = 0.5 * dt * q[0][e];
+        sp->s[3][j][i] = 0.25 * dt * q[2][e];
+        sp->s[4][j][i] = 0.5 * dt * q[1][e];
+        sp->s[5][j][i] = dt * q[0][e];
     }
     return HK_OK;
 }
 
 void moor_ss_outputs(const moor_ss_prop *sp, const moor_model *m, double y[4][6])
 {
-    memset(y, 0, 4 * sizeof y[0]);
-    const double *restrict z = sp->z;
-    for (int k = 0; k < sp->nentries; k++) {
-        int e = sp->entries[k];
-        size_t o = (size_t)m->ss_order[e], off = sp->off[e];
-        const double *restrict g = sp->g + 4 * off;
-        double acc[4] = {0, 0, 0, 0};
-        for (size_t p = 0; p < o; p++, g += 4) {
-            double zp = z[off + p];
-            acc[0] += g[0] * zp;
-            acc[1] += g[1] * zp;
-            acc[2] += g[2] * zp;
-            acc[3] += g[3] * zp;
-        }
-        int i = sp->entry_i[k];
-        for (int st = 0; st < 4; st++)
-            y[st][i] += acc[st];
-    }
-}
-
-void moor_ss_stage(const moor_ss_prop *sp, int stage, const double *const v[3], double y[6])
-{
-    if (stage < 2 || stage > 4)
-        return;
-    /* stage 2: s[0] v1; stage 3: s[1] v1 + s[2] v2; stage 4: s[3] v1 + s[4] v2 + s[5] v3 */
-    int first = stage == 2 ? 0 : stage == 3 ? 1 : 3;
-    for (int k = 0; k < sp->nentries; k++) {
-        int e = sp->entries[k], i = sp->entry_i[k], j = sp->entry_j[k];
-        double add = sp->s[first][e] * v[0][j];
-        for (int q = 1; q < stage - 1; q++)
-            add += sp->s[first + q][e] * v[q][j];
-        y[i] += add;
-    }
+    (void)m;
+    memcpy(y, sp->y, sizeof sp->y);
 }

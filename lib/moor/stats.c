@@ -15,8 +15,8 @@ static void channel_stats(const double *x, size_t stride, size_t n0, size_t nt, 
     size_t n = nt - n0, ups = 0;
     for (size_t i = n0; i < nt; i++) {
         double v = x[i * stride];
-        mx = fmax(mx, v);
-        mn = fmin(mn, v);
+        mx = v > mx ? v : mx;   /* fmax and fmin (a NaN sample is skipped), inline */
+        mn = v < mn ? v : mn;
         sum += v;
     }
     double mean = sum / (double)n;

@@ -1,6 +1,9 @@
 /* The fixed-step RK4 integration of the equation of motion, with the
  * radiation memory as a trapezoid sum over the stored accelerations
  * (share/doc/moor.md, "Time stepping"). */
+#define _DEFAULT_SOURCE   /* madvise */
+#include <sys/mman.h>
+
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -95,7 +98,7 @@ void moor_lu_solve(const double LU[36], const int piv[6], double b[6])
 typedef struct stepper {
     const moor_model *m;
     const moor_options *opt;
-    double minv[36];  /* (M + A_inf)^-1 */
+    double minv_t[36]; /* (M + A_inf)^-1, transposed (column j at 6 j) */
     size_t nring;     /* N = nk - 1 stored samples (0: no memory) */
     double *ring;     /* [6][2N]: accelerations (L) or velocities (K) of the
                          recent steps per mode, each sample at slot n mod N and
@@ -105,9 +108,12 @@ typedef struct stepper {
     int ss_on;        /* 1: state-space radiation (ss) */
     moor_ss_prop ss;
     unsigned char *broken; /* [nlines]: 1 once a line has broken */
+    size_t *seg;      /* [nlines]: the segment of each line's curve at the last call */
     double *ph;       /* [nwaves][2]: cos, sin of theta_m at half step kph */
     double *rot;      /* [nwaves][2]: cos, sin of omega_m dt/2 */
     double *drift_w;  /* [6][2][nwaves]: the slow drift's phasor weights per mode */
+    double *drift_a;  /* [nwaves][6]: the same, arithmetic form: wp per component */
+    double *drift_r;  /* [nwaves]: the arithmetic form's factors at a half step */
     double *xa;       /* [nwaves][2][6]: a_m Re X(omega_m), a_m Im X(omega_m) per mode */
     int nlin;         /* the (i, j) with C_ij or B_ij not zero: */
     unsigned char lin_i[36], lin_j[36];
@@ -149,33 +155,43 @@ static const double *phasors(stepper *s, size_t k)
     return s->ph;
 }
 
-/* X1 + X2 (unramped) at half step k from the phasors. */
+/* X2 of the standing form (mode by mode) into f2. */
+static void drift_standing(const stepper *s, const double *cs, double f2[6])
+{
+    size_t nw = s->m->nwaves;
+    for (int j = 0; j < 6; j++)
+        f2[j] = hk_slow_drift_force_weighted((hk_qtf_form)s->m->drift_form, nw,
+                                             s->drift_w + 2 * nw * (size_t)j,
+                                             s->drift_w + 2 * nw * (size_t)j + nw, cs);
+}
+
+/* X1 + X2 (unramped) at half step k from the phasors: X1 and (arithmetic
+ * form) X2 = sum_i wp_ij r_i in one pass over the components. */
 static void wave_load_k(stepper *s, size_t k, double f[6])
 {
     const moor_model *m = s->m;
-    memset(f, 0, 6 * sizeof *f);
+    double g[6] = {0, 0, 0, 0, 0, 0}, h[6] = {0, 0, 0, 0, 0, 0};
     int second = s->opt->second_order && m->drift;
-    if (!m->nwaves || (!m->excitation && !second))
-        return;
-    const double *cs = phasors(s, k);
-    if (m->excitation) {
-        for (size_t i = 0; i < m->nwaves; i++) {
-            double c = cs[2 * i], sn = cs[2 * i + 1];
-            const double *X = s->xa + 12 * i;
-            for (int j = 0; j < 6; j++)
-                f[j] += X[j] * c - X[6 + j] * sn;
-        }
-    }
-    if (second) {
-        double f2[6];
+    int arith = second && m->drift_form == HK_QTF_ARITHMETIC;
+    if (m->nwaves && (m->excitation || second)) {
         size_t nw = m->nwaves;
-        for (int j = 0; j < 6; j++)
-            f2[j] = hk_slow_drift_force_weighted((hk_qtf_form)m->drift_form, nw,
-                                                 s->drift_w + 2 * nw * (size_t)j,
-                                                 s->drift_w + 2 * nw * (size_t)j + nw, cs);
-        for (int j = 0; j < 6; j++)
-            f[j] += f2[j];
+        const double *cs = phasors(s, k), *r = s->drift_r;
+        int first = m->excitation != NULL;
+        if (arith)
+            hk_slow_drift_factors(nw, m->amplitude, cs, s->drift_r);
+        for (size_t i = 0; i < nw && (first || arith); i++) {
+            double c = cs[2 * i], sn = cs[2 * i + 1];
+            const double *X = s->xa + 12 * i, *w = s->drift_a + 6 * i;
+            for (int j = 0; first && j < 6; j++)
+                g[j] += X[j] * c - X[6 + j] * sn;
+            for (int j = 0; arith && j < 6; j++)
+                h[j] += w[j] * r[i];
+        }
+        if (second && !arith)
+            drift_standing(s, cs, h);
     }
+    for (int j = 0; j < 6; j++)
+        f[j] = g[j] + h[j];
 }
 
 /* The ramped wave load at t = k dt/2: the RK stages need it at three
@@ -212,8 +228,12 @@ static void applied_load(stepper *s, size_t k, const double x[6], const double v
     const double *w = wave_at(s, k);
     for (int i = 0; i < 6; i++)
         f[i] = w[i] + m->constant_force[i];
-    if (m->berth)
-        moor_berth_loads_state(m->berth, m->reference, x, v, s->broken, f, NULL, NULL, NULL);
+    if (m->berth) {
+        double R[9];
+        moor_rotation(x + 3, R);
+        moor_berth_loads_rotated(m->berth, m->reference, x, R, v, s->broken, s->seg, f, NULL,
+                                 NULL, NULL);
+    }
     subtract_linear(s, x, v, f);
 }
 
@@ -230,12 +250,12 @@ static void acceleration(const stepper *s, const double f[6], const double mu[6]
         for (int i = 0; i < 6; i++)
             for (int j = 0; j < 6; j++)
                 r[i] -= s->k0[6 * i + j] * v[j];
-    for (int i = 0; i < 6; i++) {
-        double acc = 0;
-        for (int j = 0; j < 6; j++)
-            acc += s->minv[6 * i + j] * r[j];
-        a[i] = acc;
-    }
+    /* each a_i summed over j in order, the six at once (minv_t by columns) */
+    double acc[6] = {0, 0, 0, 0, 0, 0};
+    for (int j = 0; j < 6; j++)
+        for (int i = 0; i < 6; i++)
+            acc[i] += s->minv_t[6 * j + i] * r[j];
+    memcpy(a, acc, sizeof acc);
 }
 
 /* sum_i a_i b_i with four partial sums (vectorisable without reassociation). */
@@ -335,6 +355,30 @@ static void rk4_step(stepper *s, size_t n, double x[6], double v[6], double mu[6
 
 /* ---- the run ---------------------------------------------------------------- */
 
+/* Time histories of HISTORY_HUGE bytes or more are aligned to 2 MiB, in
+ * whole 2 MiB, and offered huge pages (as lib/hdb does for its payloads
+ * of 2 MiB and more): the run writes every page of them once, and where
+ * page faults are slow one per 4 KiB page costs as much as a good part
+ * of the stepping (moor.md, "Speed").  At most 2 MiB more per history. */
+#define HISTORY_HUGE ((size_t)256 << 10)
+#define HISTORY_ALIGN ((size_t)2 << 20)
+
+/* A time history of n doubles (freed by free()), or NULL. */
+static double *history_alloc(size_t n)
+{
+    size_t bytes = n * sizeof(double);
+    if (bytes < HISTORY_HUGE)
+        return malloc(bytes ? bytes : 1);
+    size_t size = (bytes + HISTORY_ALIGN - 1) / HISTORY_ALIGN * HISTORY_ALIGN;
+    void *p = NULL;
+    if (posix_memalign(&p, HISTORY_ALIGN, size) != 0)
+        return NULL;
+#ifdef MADV_HUGEPAGE
+    madvise(p, size, MADV_HUGEPAGE);   /* a hint only */
+#endif
+    return p;
+}
+
 static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, int forces,
                         int velocities, hk_error *err)
 {
@@ -342,13 +386,13 @@ static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, int for
     r->nt = nt;
     r->nlines = nl;
     r->nfenders = nf;
-    r->time = malloc(nt * sizeof *r->time);
-    r->motion = malloc(6 * nt * sizeof *r->motion);
-    r->motion_cog = malloc(6 * nt * sizeof *r->motion_cog);
-    r->velocity = velocities ? malloc(6 * nt * sizeof *r->velocity) : NULL;
-    r->elevation = malloc(nt * sizeof *r->elevation);
-    r->tension = malloc((nl ? nl : 1) * nt * sizeof *r->tension);
-    r->fender_force = malloc((nf ? nf : 1) * nt * sizeof *r->fender_force);
+    r->time = history_alloc(nt);
+    r->motion = history_alloc(6 * nt);
+    r->motion_cog = history_alloc(6 * nt);
+    r->velocity = velocities ? history_alloc(6 * nt) : NULL;
+    r->elevation = history_alloc(nt);
+    r->tension = history_alloc((nl ? nl : 1) * nt);
+    r->fender_force = history_alloc((nf ? nf : 1) * nt);
     r->line_broken = calloc(nl ? nl : 1, sizeof *r->line_broken);
     r->break_time = malloc((nl ? nl : 1) * sizeof *r->break_time);
     int ok = r->time && r->motion && r->motion_cog && (r->velocity || !velocities) &&
@@ -357,8 +401,8 @@ static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, int for
     for (size_t i = 0; ok && i < nl; i++)
         r->break_time[i] = -1;
     if (ok && forces) {
-        r->force1 = malloc(6 * nt * sizeof *r->force1);
-        r->force2 = malloc(6 * nt * sizeof *r->force2);
+        r->force1 = history_alloc(6 * nt);
+        r->force2 = history_alloc(6 * nt);
         ok = r->force1 && r->force2;
     }
     if (!ok) {
@@ -444,7 +488,7 @@ static void sample(stepper *s, moor_result *r, size_t n, const double x[6], cons
     if (m->berth) {
         double fb[6], *T = r->tension + r->nlines * n;
         memcpy(fb, g, sizeof fb);
-        moor_berth_loads_rotated(m->berth, m->reference, x, R, v, s->broken, fb, T,
+        moor_berth_loads_rotated(m->berth, m->reference, x, R, v, s->broken, s->seg, fb, T,
                                  r->fender_force + r->nfenders * n, NULL);
         /* a line breaks at the first sample whose tension exceeds its
          * breaking load; the step from there on sees it broken */
@@ -459,8 +503,8 @@ static void sample(stepper *s, moor_result *r, size_t n, const double x[6], cons
             }
         }
         if (released)
-            moor_berth_loads_rotated(m->berth, m->reference, x, R, v, s->broken, g, NULL,
-                                     NULL, NULL);
+            moor_berth_loads_rotated(m->berth, m->reference, x, R, v, s->broken, s->seg, g,
+                                     NULL, NULL, NULL);
         else
             memcpy(g, fb, sizeof g);
     }
@@ -484,7 +528,7 @@ static int stepper_alloc(stepper *s, const moor_model *m, hk_error *err)
         e[j] = 1;
         moor_lu_solve(LU, piv, e);
         for (int i = 0; i < 6; i++)
-            s->minv[6 * i + j] = e[i];
+            s->minv_t[6 * j + i] = e[i];
     }
     for (int e = 0; e < 36; e++)
         if (m->stiffness[e] != 0 || m->damping[e] != 0) {
@@ -495,11 +539,15 @@ static int stepper_alloc(stepper *s, const moor_model *m, hk_error *err)
         }
     size_t nl = m->berth ? m->berth->nlines : 0, nw = m->nwaves ? m->nwaves : 1;
     s->broken = calloc(nl ? nl : 1, 1);
+    s->seg = calloc(nl ? nl : 1, sizeof *s->seg);
     s->ph = malloc(2 * nw * sizeof *s->ph);
     s->rot = malloc(2 * nw * sizeof *s->rot);
     s->drift_w = calloc(12 * nw, sizeof *s->drift_w);
+    s->drift_a = calloc(6 * nw, sizeof *s->drift_a);
+    s->drift_r = calloc(nw, sizeof *s->drift_r);
     s->xa = calloc(12 * nw, sizeof *s->xa);
-    if (!s->broken || !s->ph || !s->rot || !s->drift_w || !s->xa)
+    if (!s->broken || !s->seg || !s->ph || !s->rot || !s->drift_w || !s->drift_a ||
+        !s->drift_r || !s->xa)
         return hk_fail(err, HK_ENOMEM, "out of memory for the run state");
     for (size_t i = 0; m->excitation && i < m->nwaves; i++)
         for (int j = 0; j < 6; j++) {
@@ -513,10 +561,13 @@ static int stepper_alloc(stepper *s, const moor_model *m, hk_error *err)
         s->rot[2 * i + 1] = sin(m->omega[i] * 0.5 * s->opt->dt);
     }
     if (m->drift)
-        for (int j = 0; j < 6; j++)
+        for (int j = 0; j < 6; j++) {
+            double *wp = s->drift_w + 2 * nw * (size_t)j;
             hk_slow_drift_weights((hk_qtf_form)m->drift_form, m->nwaves, m->amplitude,
-                                  m->drift + j, 6, s->drift_w + 2 * nw * (size_t)j,
-                                  s->drift_w + 2 * nw * (size_t)j + nw);
+                                  m->drift + j, 6, wp, wp + nw);
+            for (size_t i = 0; i < m->nwaves; i++)   /* side by side per component */
+                s->drift_a[6 * i + (size_t)j] = wp[i];
+        }
     if (m->radiation != MOOR_RADIATION_SS && m->nk > 1 && m->kernel_rev) {
         s->nring = m->nk - 1;
         s->ring = calloc(12 * s->nring, sizeof *s->ring);
@@ -536,9 +587,12 @@ static void stepper_free(stepper *s)
 {
     free(s->ring);
     free(s->broken);
+    free(s->seg);
     free(s->ph);
     free(s->rot);
     free(s->drift_w);
+    free(s->drift_a);
+    free(s->drift_r);
     free(s->xa);
     moor_ss_prop_free(&s->ss);
 }

@@ -83,6 +83,17 @@ double hk_slow_drift_force_weighted(hk_qtf_form form, size_t n, const double *wp
     return combine(form, acc);
 }
 
+void hk_slow_drift_factors(size_t n, const double *wq, const double *cs, double *r)
+{
+    double qc = 0, qs = 0;
+    for (size_t i = 0; i < n; i++) {
+        qc += wq[i] * cs[2 * i];
+        qs += wq[i] * cs[2 * i + 1];
+    }
+    for (size_t i = 0; i < n; i++)
+        r[i] = cs[2 * i] * qc + cs[2 * i + 1] * qs;
+}
+
 /* One row of the double sum: sum_j a_j Re[T_ij e^{i(theta_i - theta_j)}]. */
 static double direct_row(size_t n, const double *a, const double *cs, const double *qtf,
                          size_t stride, size_t i)

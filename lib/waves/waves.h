@@ -245,6 +245,12 @@ void hk_slow_drift_weights(hk_qtf_form form, size_t n, const double *a, const do
                            size_t stride, double *wp, double *wq);
 double hk_slow_drift_force_weighted(hk_qtf_form form, size_t n, const double *wp,
                                     const double *wq, const double *cs);
+/* The arithmetic form for many modes at once: Re[P conj Q] = sum_i wp_i r_i
+ * with r_i = Re[e^{i theta_i} conj Q], which do not depend on the mode (wq
+ * = a does not).  r[n] from the arithmetic weights wq and the phasors;
+ * each mode's force is then sum_i wp_i r_i, hk_slow_drift_force_weighted's
+ * value to rounding. */
+void hk_slow_drift_factors(size_t n, const double *wq, const double *cs, double *r);
 
 /* The same force from a complex QTF matrix by the O(n^2) double sum
  *   F = Re sum_i sum_j a_i a_j T_ij e^{i(theta_i - theta_j)},
