@@ -19,13 +19,13 @@
 # 25 s of CPU); BIG=1 adds the 2508-panel half hull (about a minute) and an
 # estimate for the 8000-panel one (assembly scaled by n^2, solve by n^3 from
 # the 2508-panel run; too big to run here: 4 GB of matrices); NW
-# (frequencies per run, default 2).  OPENBLAS_NUM_THREADS=1 is set unless
-# given (OpenBLAS's threads and OpenMP's compete on 2 cores).
+# (frequencies per run, default 2).  OPENBLAS_NUM_THREADS is left as it is
+# (OpenBLAS's default: all cores; the factorisations run between the
+# assemblies, so its threads and OpenMP's take turns).
 set -eu
 build=${1:-build}
 here=$(cd "$(dirname "$0")/.." && pwd)
 nw=${NW:-2}
-export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/bembench.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 timer=/usr/bin/time
@@ -57,16 +57,20 @@ omegas() { awk -v n="$nw" -v lo="$1" -v hi="$2" 'BEGIN { for (k = 0; k < n; k++)
 run() {
     name=$1 mesh=$2 om=$3 th=$4 hd=$5
     shift 5
-    "$timer" -f "%U %S %e" -o "$tmp/time" "$build/tools/bem" --threads "$th" "$@" --no-limits \
+    # one thread: OpenBLAS's too
+    ob=${OPENBLAS_NUM_THREADS:-}
+    [ "$th" = 1 ] && ob=1
+    env ${ob:+OPENBLAS_NUM_THREADS=$ob} "$timer" -f "%U %S %e" -o "$tmp/time" "$build/tools/bem" --threads "$th" "$@" --no-limits \
         --heading "$hd" --omega "$om" "$mesh" -o /dev/null 2> "$tmp/err" ||
         { cat "$tmp/err" >&2; exit 1; }
     awk -v name="$name" -v th="$th" -v nw="$nw" -v out="$tmp/last" '
         FNR == NR { cpu = ($1 + $2) / nw; wall = $3 / nw; next }
         /panels \(ISX/ { np = $2; sys = $8; n = $11; sub(/\),/, "", n) }
-        /irregular frequencies removed/ { lid = $5 }
+        /irregular frequencies removed/ { for (i = 2; i <= NF; i++) if ($i == "interior") lid = $(i - 1) }
+        /irregular frequencies removed from/ { lidfrom = $6 }
         /assembly/ { a = $3 / nw; s = $6 / nw }
         END { printf "%-24s %6s %5d %4s %3d %9.3f %7.3f %7.3f %7.3f\n", name, np, lid, sys, th, a, s, wall, cpu
-              printf "%.4f %.4f %.4f %.4f %s\n", a, s, wall, cpu, np > out }' "$tmp/time" "$tmp/err"
+              printf "%.4f %.4f %.4f %.4f %s %s\n", a, s, wall, cpu, np, lidfrom > out }' "$tmp/time" "$tmp/err"
 }
 
 printf '%-24s %6s %5s %4s %3s %9s %7s %7s %7s\n' case panels lid sys thr assembly solve wall cpu
@@ -88,6 +92,23 @@ done
 if [ "${BIG:-0}" = 1 ]; then # the last run: 2508 panels, no lid, 2 threads
     awk 'BEGIN { f = 8000 / 2508 } { printf "%-24s %6s %5s %4s %3d %9.1f %7.1f %7s %7s  (estimate: n^2, n^3)\n",
         "tanker half 8000 no lid", 8000, 0, 2, 2, $1 * f * f, $2 * f * f * f, "-", "-" }' "$tmp/last"
+    # the study's case: 2508 panels in 22.68 m, 3 headings: one frequency
+    # below the lid's start and one above (each run alone: the first
+    # frequency of a run also builds the cache of the frequency-independent
+    # parts), then every 20th frequency of the study's sweep in one run,
+    # whose mean time per frequency, times 500, estimates the full sweep
+    echo
+    echo "tanker half 2500, depth 22.68 m, headings 90, 135, 180"
+    nw_band=$nw
+    nw=1
+    for t in 1 2; do
+        run "tanker 2500 0.3 alone" "$tmp/t2500.hdb" 0.3 "$t" 90,135,180 --depth 22.68
+        run "tanker 2500 1.0 alone" "$tmp/t2500.hdb" 1.0 "$t" 90,135,180 --depth 22.68
+    done
+    nw=25
+    run "tanker 2500 sweep/20" "$tmp/t2500.hdb" 0.1:0.1:2.5 2 90,135,180 --depth 22.68
+    awk '{ printf "  sweep 0.005:0.005:2.5 rad/s, 2 threads: 500 x %.2f s = %.0f s (%.1f min; target 15 min)\n", $3, 500 * $3, 500 * $3 / 60 }' "$tmp/last"
+    nw=$nw_band
 fi
 
 # the HAMS tanker: hull and waterplane meshes in one .pnl (the waterplane
@@ -133,12 +154,17 @@ echo
 echo "HAMS tanker, depth 22.68 m, headings 90, 135, 180 (HAMS: 4.87 s/freq with 2 threads, 9.20 s with 1)"
 printf '%-24s %6s %5s %4s %3s %9s %7s %7s %7s %9s %9s\n' case panels lid sys thr assembly solve wall cpu \
     "HAMS/wall" "HAMS/cpu"
+# HAMS removes the irregular frequencies at every frequency: --lid always
+# is the like-for-like comparison; the default uses the lid from 0.9 times
+# the bound on the first irregular frequency only (0.4 rad/s is below it)
 for t in 1 2; do
     run "hams tanker" "$tmp/hams.hdb" "$(omegas 0.4 1.0)" "$t" 90,135,180 --depth 22.68 |
         awk -v t="$t" '{ hams = t == 1 ? 9.20 : 4.87; printf "%s %9.2f %9.2f\n", $0, hams / $(NF - 1), hams / $NF }'
+    run "hams tanker lid always" "$tmp/hams.hdb" "$(omegas 0.4 1.0)" "$t" 90,135,180 --depth 22.68 --lid always |
+        awk -v t="$t" '{ hams = t == 1 ? 9.20 : 4.87; printf "%s %9.2f %9.2f\n", $0, hams / $(NF - 1), hams / $NF }'
 done
 echo "(assembly and solve: bem's own wall clock; cpu: user + system of the process, per frequency;"
-echo " the LU and QR are OpenBLAS's, OPENBLAS_NUM_THREADS=$OPENBLAS_NUM_THREADS)"
+echo " the factorisations are OpenBLAS's, OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-unset: all cores})"
 
 # HAMS=1: the HAMS tanker across the band against HAMS's results run at 10x
 # scale and rescaled by Froude's law (tests/data/wamit/hams-tanker/README.md:

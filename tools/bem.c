@@ -39,6 +39,11 @@ static const char usage_text[] =
     "      --no-limits        no zero- and infinite-frequency added mass\n"
     "      --no-lid           keep the irregular frequencies: no equations on the\n"
     "                         interior waterplane (faster)\n"
+    "      --lid auto|always|fine  where the interior waterplane's equations go: auto\n"
+    "                         (the default) only where irregular frequencies can be,\n"
+    "                         from 0.9 times a lower bound on the first; always at\n"
+    "                         every frequency; both on a grid as coarse as the\n"
+    "                         frequency allows; fine: always, the finest grid\n"
     "      --no-drift         no mean drift forces (hydro/drift*)\n"
     "      --source           the source formulation instead of Green's identity\n"
     "                         (no lid)\n"
@@ -55,7 +60,7 @@ typedef struct args {
     const char *in, *out;
     const char *freq_option;  /* "--omega" or "--period" when given, else NULL */
     int want_zero, want_inf;  /* the list named 0 or inf (the limits) */
-    int quiet, no_limits, source, threads, no_lid, no_drift;
+    int quiet, no_limits, source, threads, no_lid, lid_mode, no_drift;
     double depth;
     double *omega, *heading;
     size_t nomega, nheading;
@@ -82,6 +87,42 @@ static int check_duplicates(const hk_tool *tool, const char *name, const double 
         if (y[k] == y[k - 1])
             code = hk_cli_usage(tool, "%s: %g appears twice", name, y[k]);
     free(y);
+    return code;
+}
+
+/* A usage error naming two headings of h[n] that are the same direction
+ * (equal modulo 360 deg to 1e-9 deg), else 0: the same problem twice, and
+ * two entries of one direction in every heading-indexed record. */
+typedef struct direction {
+    double mod, deg;
+} direction;
+
+static int compare_directions(const void *a, const void *b)
+{
+    const direction *x = a, *y = b;
+    return (x->mod > y->mod) - (x->mod < y->mod);
+}
+
+static int check_directions(const hk_tool *tool, const double *h, size_t n)
+{
+    direction *d = malloc((n ? n : 1) * sizeof *d);
+    if (!d)
+        return hk_cli_usage(tool, "--heading: out of memory");
+    for (size_t k = 0; k < n; k++) {
+        double m = fmod(h[k], 360.0);
+        d[k] = (direction){m < 0 ? m + 360.0 : m, h[k]};
+    }
+    qsort(d, n, sizeof *d, compare_directions);
+    const double tol = 1e-9;
+    int code = 0;
+    for (size_t k = 1; !code && k < n; k++)
+        if (d[k].mod - d[k - 1].mod <= tol)
+            code = hk_cli_usage(tool, "--heading: %g and %g deg are the same direction",
+                                fmin(d[k - 1].deg, d[k].deg), fmax(d[k - 1].deg, d[k].deg));
+    if (!code && n > 1 && d[0].mod + 360.0 - d[n - 1].mod <= tol)
+        code = hk_cli_usage(tool, "--heading: %g and %g deg are the same direction",
+                            fmin(d[0].deg, d[n - 1].deg), fmax(d[0].deg, d[n - 1].deg));
+    free(d);
     return code;
 }
 
@@ -188,6 +229,15 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void
         return a->no_limits = 1, 0;
     if (strcmp(s, "--no-lid") == 0)
         return a->no_lid = 1, 0;
+    if (hk_cli_is_option(s, "--lid")) {
+        const char *v = hk_cli_option_value(argc, argv, i, "--lid");
+        if (!v || (strcmp(v, "always") != 0 && strcmp(v, "auto") != 0 && strcmp(v, "fine") != 0))
+            return hk_cli_usage(tool, "--lid takes auto, always or fine");
+        a->lid_mode = strcmp(v, "always") == 0 ? BEM_LID_ALWAYS
+                      : strcmp(v, "fine") == 0 ? BEM_LID_FINE
+                                               : BEM_LID_AUTO;
+        return 0;
+    }
     if (strcmp(s, "--no-drift") == 0)
         return a->no_drift = 1, 0;
     if (strcmp(s, "--source") == 0)
@@ -222,7 +272,7 @@ static int parse_option(const hk_tool *tool, int argc, char **argv, int *i, void
             if (fabs(a->heading[k]) > MAX_HEADING)
                 code = hk_cli_usage(tool, "--heading: %g: headings must lie within -%d .. %d "
                                     "deg", a->heading[k], MAX_HEADING, MAX_HEADING);
-        return code;
+        return code ? code : check_directions(tool, a->heading, a->nheading);
     }
     if (hk_cli_is_option(s, "--threads")) {
         const char *v = hk_cli_option_value(argc, argv, i, "--threads");
@@ -330,12 +380,13 @@ enum { RCOND_DIGITS = 6 };
 static void warn_conditioning(const hk_tool *tool, const bem_results *res, int lid)
 {
     double limit = pow(10.0, -RCOND_DIGITS);
-    const char *hint = lid ? "" : " (an irregular frequency? drop --no-lid)";
     for (size_t w = 0; res->rcond && w < res->nw; w++)
         if (!(res->rcond[w] >= limit))
             fprintf(stderr, "%s: warning: omega = %g rad/s: the system is ill-conditioned "
                     "(rcond %.2g, bem/rcond)%s\n", tool->name, res->omega[w], res->rcond[w],
-                    hint);
+                    lid == BEM_LID_OFF                                 ? " (an irregular frequency? drop --no-lid)"
+                    : lid == BEM_LID_AUTO && res->omega[w] < res->lid_from ? " (try --lid always)"
+                                                                       : "");
     if (res->has_limits && !(res->rcond_zero >= limit))
         fprintf(stderr, "%s: warning: zero frequency: the system is ill-conditioned (rcond "
                 "%.2g)\n", tool->name, res->rcond_zero);
@@ -414,13 +465,23 @@ static int warn_depth(const hk_tool *tool, const hdb_set *set, double depth, con
 }
 
 typedef struct summary {
-    size_t np, nsys, nw, nb, nlid, nlid_panels;
+    size_t np, nsys, nw, nb, nlid, nlid_panels, nlid_used, nlid_fewest, nsolved;
+    double lid_from, irregular_bound;
     int isx, isy, dropped, rao;
     int drift;          /* 0 none, 1 fixed body, 2 free body */
     double drift_diff;  /* largest |near - far| in surge and sway against the largest */
     double assembly, solve, haskind, energy, omega_limit, depth;
     double layer_a33, flux3, rho; /* finite depth: the heave limit's logarithm */
 } summary;
+
+/* "N to " when coarser lid grids were used at the lower frequencies */
+static const char *lid_range(const summary *sum, char *buf, size_t size)
+{
+    buf[0] = 0;
+    if (sum->nlid_fewest && sum->nlid_fewest < sum->nlid)
+        snprintf(buf, size, "%zu to ", sum->nlid_fewest);
+    return buf;
+}
 
 static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
 {
@@ -482,7 +543,7 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         o.limits = !a->no_limits;
         o.threads = a->threads;
         o.formulation = a->source ? BEM_SOURCE : BEM_DIRECT;
-        o.lid = !a->no_lid && !a->source;
+        o.lid = a->no_lid || a->source ? BEM_LID_OFF : a->lid_mode ? a->lid_mode : BEM_LID_AUTO;
         o.drift = !a->no_drift;
         o.progress = hk_progress_enabled() ? progress : NULL;
         o.progress_ctx = (void *)tool;
@@ -544,6 +605,11 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         sum->np = res->npanels;
         sum->nlid = res->nlid;
         sum->nlid_panels = res->nlid_panels;
+        sum->nlid_used = res->nlid_used;
+        sum->nlid_fewest = res->nlid_fewest;
+        sum->nsolved = res->nw + (res->has_limits ? 2 : 0);
+        sum->lid_from = res->lid_from;
+        sum->irregular_bound = res->irregular_bound;
         sum->nsys = res->nsystems;
         sum->nw = res->nw;
         sum->nb = res->nb;
@@ -623,9 +689,15 @@ int main(int argc, char **argv)
         if (sum.nlid_panels)
             fprintf(stderr, "bem: %zu panels in z = 0 are the interior waterplane, not hull%s\n",
                     sum.nlid_panels, sum.nlid ? ": their centroids are the lid points" : "");
-        if (sum.nlid)
-            fprintf(stderr, "bem: irregular frequencies removed: %zu interior waterplane points "
-                    "(least squares)\n", sum.nlid);
+        char range[32];
+        if (sum.nlid && sum.lid_from > 0)
+            fprintf(stderr, "bem: irregular frequencies removed from %.4g rad/s up (none can lie "
+                    "below %.4g rad/s, the body's bound): %s%zu interior waterplane points (least "
+                    "squares) at %zu of %zu solves\n", sum.lid_from, sum.irregular_bound,
+                    lid_range(&sum, range, sizeof range), sum.nlid, sum.nlid_used, sum.nsolved);
+        else if (sum.nlid)
+            fprintf(stderr, "bem: irregular frequencies removed: %s%zu interior waterplane points "
+                    "(least squares)\n", lid_range(&sum, range, sizeof range), sum.nlid);
         else
             fprintf(stderr, "bem: irregular frequencies not removed (%s)\n",
                     a.no_lid ? "--no-lid" : a.source ? "--source" : "no waterline");

@@ -48,6 +48,9 @@ typedef enum bem_formulation {
     BEM_SOURCE = 1  /* source strengths, the potential from them */
 } bem_formulation;
 
+enum { BEM_LID_OFF = 0, BEM_LID_AUTO = 1, BEM_LID_ALWAYS = 2, BEM_LID_FINE = 3 };
+#define BEM_LID_MARGIN 0.9
+
 typedef struct bem_options {
     double rho, g;            /* kg/m^3, m/s^2 */
     double depth;             /* m; INFINITY for deep water */
@@ -59,9 +62,15 @@ typedef struct bem_options {
     int limits;               /* 1: also A at omega = 0 and omega = infinity */
     int threads;              /* OpenMP threads; 0 leaves the default */
     bem_formulation formulation;
-    int lid;                  /* 1: remove irregular frequencies (direct formulation):
+    int lid;                  /* irregular-frequency removal (direct formulation):
                                  Green's identity's interior form imposed at points
-                                 of the interior waterplane, solved by least squares */
+                                 of the interior waterplane, solved by least squares;
+                                 BEM_LID_OFF, BEM_LID_AUTO (at the frequencies where
+                                 irregular ones can be: from BEM_LID_MARGIN times a
+                                 lower bound on the first, bem_results.lid_from),
+                                 BEM_LID_ALWAYS (at every frequency), both on a grid
+                                 as coarse as the frequency allows (lid.c), or
+                                 BEM_LID_FINE (every frequency, the finest grid) */
     bem_progress_fn progress; /* may be NULL */
     void *progress_ctx;
     int drift;                /* 1: keep the panel potentials (bem_results.potentials)
@@ -92,6 +101,15 @@ typedef struct bem_results {
     size_t nlid;                   /* lid points (extra equations) of the stored part */
     size_t nlid_panels;            /* mesh panels lying in z = 0: not hull; with the
                                       lid on, their centroids are the lid points */
+    double irregular_bound;        /* rad/s: no irregular frequency lies below it (a
+                                      lower bound from the body's plan area, lid.c) */
+    double lid_from;               /* rad/s: the lid's equations were used at the
+                                      frequencies >= lid_from (0: all, INFINITY: none) */
+    size_t nlid_used;              /* frequencies solved with the lid (limits included) */
+    size_t nlid_fewest;            /* the fewest lid points used at one of them (a coarser
+                                      grid at lower frequencies; nlid: the finest) */
+    size_t nfactored, nrefined;    /* systems factorised; of those solved in single
+                                      precision with refinement (dense.c) */
     double assembly_seconds;       /* wall time of all assemblies */
     double solve_seconds;          /* wall time of all factorisations and solves */
     double complex *potentials;    /* with opt.drift: [nw][6 + nb][nsystems * npanels] the

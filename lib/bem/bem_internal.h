@@ -43,9 +43,21 @@ double bem_rankine(const bem_panel *p, const double x[3], int self, double grad[
 
 /* Points on the interior waterplane of mesh (the stored part's quadrant),
  * where the interior form of Green's identity is imposed to remove the
- * irregular frequencies.  *n = 0 (and *pts NULL) when the mesh has no
- * waterline.  *pts is the caller's (free()). */
-int bem_lid_points(const hk_mesh *mesh, double (**pts)[3], size_t *n, hk_error *err);
+ * irregular frequencies: a square grid of the mean waterline edge length,
+ * or of step when that is longer (but at most a quarter of the waterline's
+ * smaller extent); *grid (may be NULL) gets the step used.  *n = 0 (and
+ * *pts NULL) when the mesh has no waterline.  *pts is the caller's
+ * (free()). */
+int bem_lid_points(const hk_mesh *mesh, double step, double (**pts)[3], size_t *n,
+                   double *grid, hk_error *err);
+
+/* A lower bound (rad/s) on the first irregular frequency of the body whose
+ * stored panels are p[0..n) with nimg symmetry images: with A the plan
+ * area covered by the panels facing down (at least the area of the body's
+ * horizontal projection), omega^2 / g >= j01 sqrt(pi / A) (lid.c; the
+ * argument: share/doc/bem.md, "Irregular frequencies").  0 when no panel
+ * faces down. */
+double bem_irregular_bound(const bem_panel *p, size_t n, int nimg, double g);
 
 /* Splits mesh into the hull (panels not lying in z = 0: hull->p is new,
  * the caller's; hull->v is mesh->v, borrowed) and the panels lying in
@@ -94,6 +106,27 @@ void bem_green_deep_tabulated(const bem_green_deep_tab *t, double nu, const doub
  * and B_ij ~ rho omega Q_i Q_j / (4h) (share/doc/bem.md). */
 int bem_solve_layer(const hk_mesh *mesh, const bem_options *opt, bem_results **out,
                     double layer_a[36], double flux[6], hk_error *err);
+
+/* The dense solves (dense.c): single-precision factors, refinement in
+ * double to REFINE_TOL (dense.c), double precision when that fails.
+ * bem_dense_lu solves the n x n system a x = b for ncol columns;
+ * bem_dense_lsq the least-squares problem min |a x - b| for the m x n
+ * matrix a (m >= n); b (leading dimension ldb) holds the right-hand sides
+ * and on return the solutions in its first n rows.  a is left as it was
+ * unless the double-precision fallback ran (*refined = 0), which
+ * overwrites it with its factors.  *rcond: the reciprocal condition
+ * estimate (1-norm) from the factors (of U for the least squares).
+ * HK_EINVAL for a singular system. */
+typedef struct bem_dense_work bem_dense_work;
+int bem_dense_lu(size_t n, size_t ncol, double complex *a, size_t lda, double complex *b,
+                 size_t ldb, bem_dense_work *w, double *rcond, int *refined, hk_error *err);
+int bem_dense_lsq(size_t m, size_t n, size_t ncol, double complex *a, size_t lda,
+                  double complex *b, size_t ldb, bem_dense_work *w, double *rcond, int *refined,
+                  hk_error *err);
+/* The workspace for systems of up to m x n (exactly n columns) with up to
+ * ncol right-hand sides; the caller's (bem_dense_work_free). */
+int bem_dense_work_new(size_t m, size_t n, size_t ncol, bem_dense_work **out, hk_error *err);
+void bem_dense_work_free(bem_dense_work *w);
 
 /* The mean drift records of res (drift.c), when bem_drift made them. */
 int bem_put_drift_records(hdb_set *set, const bem_results *res, hk_error *err);

@@ -49,6 +49,11 @@ void bem_green_fd_free(bem_green_fd *ctx);
 void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double xi[3],
                       double complex *gw, double complex grad[3]);
 
+/* The same with the gradients in both points, at the cost of one call:
+ * gx with respect to x (as grad above), gxi with respect to xi. */
+void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                           double complex *gw, double complex gx[3], double complex gxi[3]);
+
 /* 1/r_1 and its gradient with respect to x: the free-surface image. */
 double bem_green_surface_image(const double x[3], const double xi[3], double grad[3]);
 

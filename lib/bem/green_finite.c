@@ -86,6 +86,14 @@ enum {
 #ifndef FAR_S_N
 #define FAR_S_N 49
 #endif
+/* The propagating mode's J0, J1, Y0, Y1 of k0 R: libm below BESSEL_LO, a
+ * table of step 1 / BESSEL_DIV up to BESSEL_HI (6-point Lagrange, about
+ * 3e-13), the Hankel expansion beyond (BESSEL_TERMS terms, about 1e-12),
+ * one sine and cosine for all four instead of one each. */
+#define BESSEL_LO 2.0
+#define BESSEL_HI 30.0
+#define BESSEL_DIV 64.0
+enum { BESSEL_N = (30 - 2) * 64 + 1, BESSEL_TERMS = 10 }; /* (HI - LO) DIV + 1 */
 /* nu h accepted by bem_green_fd_new. */
 #define NUH_MIN 1e-8
 #define NUH_MAX 40.0
@@ -115,6 +123,7 @@ struct bem_green_fd {
     double *far;
     int nmodes;
     double km[MAX_MODES], cm[MAX_MODES];
+    double bessel[BESSEL_N][4];   /* J0, J1, Y0, Y1 at BESSEL_LO + i / BESSEL_DIV */
 };
 
 /* ---- dispersion relation -------------------------------------------------- */
@@ -301,6 +310,73 @@ static void interpolate(const double *tab, int n2s, const stencil_w *s1, const s
     out[0] = f;
     out[1] = f1;
     out[2] = f2;
+}
+
+/* ---- the propagating mode's Bessel functions ------------------------------- */
+
+static void bessel_table(bem_green_fd *c)
+{
+    for (int i = 0; i < BESSEL_N; i++) {
+        double x = BESSEL_LO + i / BESSEL_DIV;
+        c->bessel[i][0] = j0(x);
+        c->bessel[i][1] = j1(x);
+        c->bessel[i][2] = y0(x);
+        c->bessel[i][3] = y1(x);
+    }
+}
+
+/* Hankel's expansion for large x: J_n = sqrt(2/(pi x)) (P cos chi - Q sin
+ * chi), Y_n = sqrt(2/(pi x)) (P sin chi + Q cos chi), chi = x - (n/2 +
+ * 1/4) pi, with P and Q the even and odd terms of sum_k i^-k a_k(n) / x^k,
+ * a_k = a_{k-1} (4n^2 - (2k-1)^2) / (8k). */
+static void bessel_large(double x, double out[4])
+{
+    double sx = sin(x), cx = cos(x); /* one sincos call with -O2 */
+    /* chi_0 = x - pi/4, chi_1 = chi_0 - pi/2 */
+    const double r2 = 0.70710678118654752440;
+    double c0 = r2 * (cx + sx), s0 = r2 * (sx - cx);
+    double amp = sqrt(2.0 / (PI * x));
+    for (int n = 0; n < 2; n++) {
+        double mu = 4.0 * n * n, a = 1.0, p = 1.0, q = 0.0, xk = 1.0;
+        for (int k = 1; k < BESSEL_TERMS; k++) {
+            a *= (mu - (2.0 * k - 1.0) * (2.0 * k - 1.0)) / (8.0 * k);
+            xk *= x;
+            double t = a / xk;
+            switch (k & 3) { /* i^-k: -i, -1, i, 1 */
+            case 1: q += t; break;
+            case 2: p -= t; break;
+            case 3: q -= t; break;
+            default: p += t; break;
+            }
+        }
+        double cc = n ? s0 : c0, ss = n ? -c0 : s0;
+        out[n] = amp * (p * cc - q * ss);
+        out[2 + n] = amp * (p * ss + q * cc);
+    }
+}
+
+/* J0, J1 and (with_y) Y0, Y1 of x >= 0 */
+static void bessel01(const bem_green_fd *c, double x, int with_y, double out[4])
+{
+    if (x < BESSEL_LO) {
+        out[0] = j0(x);
+        out[1] = j1(x);
+        out[2] = with_y ? y0(x) : 0.0;
+        out[3] = with_y ? y1(x) : 0.0;
+        return;
+    }
+    if (x >= BESSEL_HI) {
+        bessel_large(x, out);
+        return;
+    }
+    stencil_w st;
+    stencil((x - BESSEL_LO) * BESSEL_DIV, BESSEL_N, c->lden, &st);
+    for (int f = 0; f < 4; f++) {
+        double v = 0;
+        for (int a = 0; a < STENCIL; a++)
+            v += st.w[a] * c->bessel[st.first + a][f];
+        out[f] = v;
+    }
 }
 
 /* ---- the analytic model of the free-surface singularity ------------------- */
@@ -610,6 +686,7 @@ int bem_green_fd_new(double nu, double h, bem_green_fd **out, hk_error *err)
     c->gd = (graded_grid){.n = NEAR_D0 + (int)ceil(NEAR_D1 * grow), .len = 2.0 * h, .c = 0.1};
     for (int a = 0; a < STENCIL; a++)
         c->lden[a] = lagrange_denominator(a);
+    bessel_table(c);
     if (build_near(c) || build_near_deep(c) || build_far(c)) {
         bem_green_fd_free(c);
         return hk_fail(err, HK_ENOMEM, "bem_green_fd_new: out of memory for the tables");
@@ -631,9 +708,10 @@ void bem_green_fd_free(bem_green_fd *ctx)
 /* ---- evaluation --------------------------------------------------------------- */
 
 /* Re W(R, s1) + Re W(R, |s2|) for R < far_start, out = {value, d/dR,
- * d/dz}: the s1 term from the table plus the model, the |s2| term (d >= h)
- * from near_deep. */
-static void near_real(const bem_green_fd *c, double R, double s1, double as2, double sg2, double out[3])
+ * d/ds1 of the s1 term, d/ds2 of the |s2| term} (d/dz is their sum,
+ * d/dzeta their difference): the s1 term from the table plus the model,
+ * the |s2| term (d >= h) from near_deep. */
+static void near_real(const bem_green_fd *c, double R, double s1, double as2, double sg2, double out[4])
 {
     double d1 = fmax(2.0 * c->h - s1, 0.0), d2 = 2.0 * c->h - as2;
     stencil_w sr, sd1, sd2;
@@ -647,14 +725,16 @@ static void near_real(const bem_green_fd *c, double R, double s1, double as2, do
     model(c, R, d1, m);
     out[0] = t1[0] + m[0] + t2[0];
     out[1] = t1[1] + m[1] + t2[1];
-    out[2] = t1[2] - m[2] + sg2 * t2[2];
+    out[2] = t1[2] - m[2];
+    out[3] = as2 > 0 ? sg2 * t2[2] : 0.0; /* W is even in s2: 0 at s2 = 0, not the table's 1e-9 */
 }
 
-/* The tabulated evanescent part E(R, s1) + E(R, |s2|), R >= far_start. */
-static void far_evanescent(const bem_green_fd *c, double R, double s1, double as2, double sg2, double out[3])
+/* The tabulated evanescent part E(R, s1) + E(R, |s2|), R >= far_start,
+ * out as near_real's. */
+static void far_evanescent(const bem_green_fd *c, double R, double s1, double as2, double sg2, double out[4])
 {
     if (R >= c->far_end) {
-        out[0] = out[1] = out[2] = 0;
+        out[0] = out[1] = out[2] = out[3] = 0;
         return;
     }
     stencil_w sr, ss1, ss2;
@@ -666,7 +746,8 @@ static void far_evanescent(const bem_green_fd *c, double R, double s1, double as
     interpolate(c->far, c->fs_n, &sr, &ss2, b);
     out[0] = a[0] + b[0];
     out[1] = a[1] + b[1];
-    out[2] = a[2] + sg2 * b[2];
+    out[2] = a[2];
+    out[3] = as2 > 0 ? sg2 * b[2] : 0.0;
 }
 
 static void set_nan(double complex *gw, double complex grad[3])
@@ -677,20 +758,17 @@ static void set_nan(double complex *gw, double complex grad[3])
             grad[i] = complex_of(NAN, NAN);
 }
 
-void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double xi[3],
-                      double complex *gw, double complex grad[3])
+/* Gw and its gradients in x (gx) and in xi (gxi, may be NULL). */
+static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                     double complex *gw, double complex gx[3], double complex gxi[3])
 {
-    if (!gw)
-        return;
-    if (!ctx || !x || !xi) {
-        set_nan(gw, grad);
-        return;
-    }
     const double h = ctx->h, k0 = ctx->k0;
     double z = x[2], zeta = xi[2], slack = DEPTH_SLACK * h;
     if (!(z <= slack && z >= -h - slack && zeta <= slack && zeta >= -h - slack) ||
         !isfinite(x[0]) || !isfinite(x[1]) || !isfinite(xi[0]) || !isfinite(xi[1])) {
-        set_nan(gw, grad);
+        set_nan(gw, gx);
+        if (gxi)
+            set_nan(gw, gxi);
         return;
     }
     z = fmin(fmax(z, -h), 0.0);
@@ -702,42 +780,80 @@ void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double x
     /* propagating mode: P = pi cosh k0(z+h) cosh k0(zeta+h) / N0 */
     double ez = exp(-2.0 * k0 * (z + h)), ezeta = exp(-2.0 * k0 * (zeta + h));
     double P = PI * 2.0 * k0 * exp(k0 * (z + zeta)) * (1.0 + ez) * (1.0 + ezeta) / ctx->prop_den;
-    double Pz = k0 * (1.0 - ez) / (1.0 + ez); /* (dP/dz) / P */
-    double kr = k0 * R;
-    double J0 = j0(kr), J1 = j1(kr);
+    double Pz = k0 * (1.0 - ez) / (1.0 + ez);          /* (dP/dz) / P */
+    double Pzeta = k0 * (1.0 - ezeta) / (1.0 + ezeta); /* (dP/dzeta) / P */
+    double kr = k0 * R, bes[4];
+    bessel01(ctx, kr, R >= ctx->far_start, bes);
+    double J0 = bes[0], J1 = bes[1];
 
-    double re, re_r, re_z;
+    /* the real part's value, R-derivative, and z-derivatives of the terms
+     * in s1 (a) and in s2 (b): d/dz = a + b, d/dzeta = a - b */
+    double re, re_r, re_a, re_b, re_pz, re_pzeta;
     if (R == 0 && s1 == 2.0 * h) {
         /* x is the free-surface image of xi: 1/r_1 and the logarithm are
          * infinite, the gradient has no value */
         *gw = complex_of(INFINITY, -P);
-        if (grad)
-            for (int i = 0; i < 3; i++)
-                grad[i] = complex_of(NAN, NAN);
+        for (int i = 0; i < 3; i++) {
+            gx[i] = complex_of(NAN, NAN);
+            if (gxi)
+                gxi[i] = complex_of(NAN, NAN);
+        }
         return;
     }
     if (R < ctx->far_start) {
-        double w[3];
+        double w[4];
         near_real(ctx, R, s1, as2, sg2, w);
         re = w[0];
         re_r = w[1];
-        re_z = w[2];
+        re_a = w[2];
+        re_b = w[3];
+        re_pz = re_pzeta = 0;
     } else {
-        double Y0 = y0(kr), Y1 = y1(kr);
-        double e[3];
+        double Y0 = bes[2], Y1 = bes[3];
+        double e[4];
         far_evanescent(ctx, R, s1, as2, sg2, e);
         double r = sqrt(R * R + s2 * s2), rb = sqrt(R * R + s1 * s1);
         double r3 = 1.0 / (r * r * r), rb3 = 1.0 / (rb * rb * rb);
         re = -P * Y0 + e[0] - 1.0 / r - 1.0 / rb;
         re_r = P * k0 * Y1 + e[1] + R * (r3 + rb3);
-        re_z = -P * Pz * Y0 + e[2] + s2 * r3 + s1 * rb3;
+        re_a = e[2] + s1 * rb3;
+        re_b = e[3] + s2 * r3;
+        re_pz = -P * Pz * Y0;
+        re_pzeta = -P * Pzeta * Y0;
     }
     *gw = complex_of(re, -P * J0);
-    if (!grad)
-        return;
-    double im_r = P * k0 * J1, im_z = -P * Pz * J0;
+    double im_r = P * k0 * J1;
     double cx = R > 0 ? dx / R : 0.0, cy = R > 0 ? dy / R : 0.0;
-    grad[0] = complex_of(re_r * cx, im_r * cx);
-    grad[1] = complex_of(re_r * cy, im_r * cy);
-    grad[2] = complex_of(re_z, im_z);
+    gx[0] = complex_of(re_r * cx, im_r * cx);
+    gx[1] = complex_of(re_r * cy, im_r * cy);
+    gx[2] = complex_of(re_pz + re_a + re_b, -P * Pz * J0);
+    if (gxi) {
+        gxi[0] = -gx[0];
+        gxi[1] = -gx[1];
+        gxi[2] = complex_of(re_pzeta + re_a - re_b, -P * Pzeta * J0);
+    }
+}
+
+void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                      double complex *gw, double complex grad[3])
+{
+    if (!gw)
+        return;
+    double complex g[3];
+    if (!ctx || !x || !xi) {
+        set_nan(gw, grad);
+        return;
+    }
+    evaluate(ctx, x, xi, gw, grad ? grad : g, NULL);
+}
+
+void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                           double complex *gw, double complex gx[3], double complex gxi[3])
+{
+    if (!ctx || !x || !xi) {
+        set_nan(gw, gx);
+        set_nan(gw, gxi);
+        return;
+    }
+    evaluate(ctx, x, xi, gw, gx, gxi);
 }

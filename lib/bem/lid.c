@@ -5,7 +5,9 @@
  * panel only (with the mirror images of the stored part for ISX, ISY).
  * Points of a square grid inside it (even-odd rule), farther than half a
  * grid step from it, in the stored part's quadrant, are the lid points;
- * the grid step is the mean waterline edge length. */
+ * the grid step is the mean waterline edge length, or a coarser one asked
+ * for (solve.c: a quarter of the shortest wave an irregular frequency up
+ * to the frequency being solved can have inside the body). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -85,7 +87,8 @@ static double seg_distance(const double s[4], double x, double y)
     return sqrt(ex * ex + ey * ey);
 }
 
-int bem_lid_points(const hk_mesh *mesh, double (**out)[3], size_t *nout, hk_error *err)
+int bem_lid_points(const hk_mesh *mesh, double step, double (**out)[3], size_t *nout,
+                   double *grid, hk_error *err)
 {
     *out = NULL;
     *nout = 0;
@@ -106,7 +109,10 @@ int bem_lid_points(const hk_mesh *mesh, double (**out)[3], size_t *nout, hk_erro
             hi[c] = fmax(hi[c], fmax(g.s[k][c], g.s[k][2 + c]));
         }
     }
-    double d = len;
+    /* a coarser grid on request, but at least four steps across */
+    double d = fmax(len, fmin(step, 0.25 * fmin(hi[0] - lo[0], hi[1] - lo[1])));
+    if (grid)
+        *grid = d;
     size_t nx = (size_t)((hi[0] - lo[0]) / d) + 1, ny = (size_t)((hi[1] - lo[1]) / d) + 1;
     if (!(d > 0) || (double)nx * (double)ny > 1e6) {
         free(g.s);
@@ -206,4 +212,26 @@ int bem_split_lid(const hk_mesh *mesh, hk_mesh *hull, double (**pts)[3], size_t 
                        mesh->np);
     }
     return HK_OK;
+}
+
+/* The interior problem whose eigenvalues are the irregular frequencies,
+ * lap phi = 0 inside the body, phi = 0 on the hull, phi_z = nu phi on the
+ * interior waterplane, has nu = min int |grad phi|^2 / int_lid phi^2.
+ * Extended by zero, each such phi is admissible in the half-infinite
+ * vertical cylinder over the body's plan P, vanishing on its sides, whose
+ * smallest nu is sqrt(lambda_1(P)), lambda_1 the first Dirichlet eigenvalue
+ * of P; by the Faber-Krahn inequality lambda_1(P) >= pi j01^2 / |P|.  The
+ * down-facing panels cover P at least once, so their plan area bounds |P|
+ * from above and the frequency from below. */
+double bem_irregular_bound(const bem_panel *p, size_t n, int nimg, double g)
+{
+    const double j01 = 2.40482555769577276862; /* first zero of J0 */
+    double down = 0;
+    for (size_t i = 0; i < n; i++)
+        if (p[i].n[2] < 0)
+            down -= p[i].n[2] * p[i].area;
+    down *= nimg;
+    if (!(down > 0))
+        return 0;
+    return sqrt(g * j01 * sqrt(M_PI / down));
 }

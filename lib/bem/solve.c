@@ -13,11 +13,16 @@
  * each class is an independent system over the stored panels.  Forces on
  * the body: F = -int p n dS, p = -i omega rho phi.
  */
+#define _DEFAULT_SOURCE /* madvise */
+#include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -53,9 +58,23 @@ enum { MAX_CLS = 4 };
 typedef struct solver {
     const bem_panel *p;
     size_t n;                                 /* panels (unknowns per system) */
-    size_t nl;                                /* lid points (extra equations) */
-    const double (*lid)[3];
+    size_t nl;                                /* lid points of this frequency (extra equations) */
+    const double (*lid)[3];                   /* them: lid_fine or lid_coarse */
+    /* the lid at its finest (the mesh's lid panels or the grid of the
+     * waterline's edge length), which sets m, and a coarser grid for the
+     * lower frequencies (choose_lid) */
+    const hk_mesh *hull;
+    size_t nl_fine, nl_coarse;
+    const double (*lid_fine)[3];
+    double (*lid_coarse)[3];                  /* owned */
+    double grid_fine, grid;                   /* grid steps, m; 0: the mesh's panels */
+    double grid_coarse, grid_used;            /* lid_coarse asked for, and its step */
+    bem_dense_work *work;                     /* of the dense solves (dense.c) */
+    double lid_weight;                        /* of the lid's equations: grid / grid_fine */
+    int lid_fine_only;                        /* BEM_LID_FINE: no coarser grids */
     size_t m;                                 /* rows: n + nl, the leading dimension */
+    size_t rows;                              /* rows of this frequency: m with the lid, else n */
+    double lid_from;                          /* rad/s: the lid from this frequency up */
     int nimg, ncls;
     double img_fx[MAX_CLS], img_fy[MAX_CLS]; /* image k: x -> fx x, y -> fy y */
     double chi[MAX_CLS][MAX_CLS];             /* chi[c][k] */
@@ -72,8 +91,14 @@ typedef struct solver {
     bem_green_fd *fd;
 #endif
     bem_green_deep_tab *deep_tab;             /* built at the first deep-water frequency */
-    double complex *K[MAX_CLS], *S[MAX_CLS];  /* column-major n x n */
-    lapack_int *ipiv;
+    double complex *K[MAX_CLS], *S[MAX_CLS];  /* column-major m x n */
+    /* the direct formulation's frequency-independent part of K and S
+     * (assemble_direct_wave), m x n, valid for rank_rows rows and the sea-bed
+     * image present when rank_finite */
+    double *rank_S[MAX_CLS], *rank_D[MAX_CLS];
+    int rank_body, rank_finite;               /* panel rows built; with the sea-bed image */
+    size_t rank_nl;                           /* lid rows built, on the grid rank_grid */
+    double rank_grid;
     double complex *rhs, *phi;                /* m x (6 + nb) per class */
     size_t ncol[MAX_CLS];                     /* columns of class c: modes, then headings */
     int col_mode[MAX_CLS][6];
@@ -271,10 +296,11 @@ static void limit_part(const solver *s, const bem_panel *p, const double x[3],
 }
 
 /* Panel p seen from x: S = int G dS, its gradient in x, and the dipole
- * integral int dG/dn_xi dS (n of p; the principal value 0 on itself). */
-static void influence(const solver *s, const bem_panel *p, const double x[3], int self,
-                      double nu, problem_kind kind, double complex *S, double complex g[3],
-                      double complex *dip)
+ * integral int dG/dn_xi dS (n of p; the principal value 0 on itself),
+ * without the wave part (with_wave = 0) or with it. */
+static void influence_part(const solver *s, const bem_panel *p, const double x[3], int self,
+                           double nu, problem_kind kind, int with_wave, double complex *S,
+                           double complex g[3], double complex *dip)
 {
     double g0[3], g1[3];
     double phi0 = rankine_part(p, x, self, g0);
@@ -299,6 +325,8 @@ static void influence(const solver *s, const bem_panel *p, const double x[3], in
             g[c] += gb[c];
         *dip -= n[0] * gb[0] + n[1] * gb[1] - n[2] * gb[2];
     }
+    if (!with_wave)
+        return;
     double complex sw, gw[3], dw;
     wave_part(s, p, x, nu, s->direct, &sw, gw, &dw);
     *S += sw;
@@ -307,14 +335,212 @@ static void influence(const solver *s, const bem_panel *p, const double x[3], in
     *dip += dw;
 }
 
+static void influence(const solver *s, const bem_panel *p, const double x[3], int self,
+                      double nu, problem_kind kind, double complex *S, double complex g[3],
+                      double complex *dip)
+{
+    influence_part(s, p, x, self, nu, kind, 1, S, g, dip);
+}
+
+/* The wave part at the centroids of a pair of panels far enough apart for
+ * wave_part to take both by their centroids: Gw less the free-surface
+ * image at x (the image k of centroid i) from xi (centroid j), with its
+ * gradients in x and in xi.  Gw(x; xi) = Gw(M x_j; x_i) for the mirror M
+ * of image k, which makes one evaluation serve both entries (i, j) and
+ * (j, i) of the direct formulation. */
+static void wave_pair(const solver *s, double nu, const double x[3], const double xi[3],
+                      double complex *val, double complex gx[3], double complex gxi[3])
+{
+    double g1[3];
+    double v1 = bem_green_surface_image(x, xi, g1);
+#ifdef BEM_HAVE_FINITE
+    if (s->finite_green) {
+        bem_green_finite_pair(s->fd, x, xi, val, gx, gxi);
+    } else
+#endif
+    {
+        bem_green_deep_tabulated(s->deep_tab, nu, x, xi, val, gx);
+        /* deep: a function of R and z + zeta */
+        gxi[0] = -gx[0];
+        gxi[1] = -gx[1];
+        gxi[2] = gx[2];
+    }
+    *val -= v1;
+    gx[0] -= g1[0];
+    gx[1] -= g1[1];
+    gx[2] -= g1[2];
+    gxi[0] += g1[0];
+    gxi[1] += g1[1];
+    gxi[2] -= g1[2];
+}
+
+/* The frequency-independent part of an entry of the direct formulation:
+ * 1/r, its free-surface image and, in finite depth, its sea-bed image over
+ * panel p seen from x, as {S, -dip} (the wave part's 2 pi delta_ij is the
+ * caller's). */
+static void rankine_entry(const solver *s, const bem_panel *p, const double x[3], int self,
+                          double out[2])
+{
+    double complex S, g[3], dip;
+    influence_part(s, p, x, self, 0.0, KIND_WAVE, 0, &S, g, &dip);
+    out[0] = creal(S);
+    out[1] = -creal(dip);
+}
+
+/* The wave part of entry (i, j) for image k, {S, -dip}, and with both of
+ * entry (j, i) too (i < j, both panels): one wave_pair for the two when the
+ * pair is far (wave_part's test, symmetric in i and j), else wave_part for
+ * each. */
+static void wave_entries(const solver *s, size_t i, size_t j, int k, double nu, int both,
+                         double complex out[4])
+{
+    const bem_panel *pj = s->p + j;
+    double fx = s->img_fx[k], fy = s->img_fy[k];
+    const double *ci = i < s->n ? s->p[i].c : s->lid[i - s->n];
+    double xi_[3] = {fx * ci[0], fy * ci[1], ci[2]};
+    if (both) {
+        const bem_panel *pi = s->p + i;
+        double dx = xi_[0] - pj->c[0], dy = xi_[1] - pj->c[1], dz = xi_[2] + pj->c[2];
+        double rmax = fmax(pi->radius, pj->radius);
+        if (dx * dx + dy * dy + dz * dz >= WAVE_POINTS * WAVE_POINTS * rmax * rmax) {
+            double complex v, gx[3], gxi[3];
+            wave_pair(s, nu, xi_, pj->c, &v, gx, gxi);
+            double ni[3] = {fx * pi->n[0], fy * pi->n[1], pi->n[2]};
+            out[0] = pj->area * v;
+            out[1] = -pj->area * (pj->n[0] * gxi[0] + pj->n[1] * gxi[1] + pj->n[2] * gxi[2]);
+            out[2] = pi->area * v;
+            out[3] = -pi->area * (ni[0] * gx[0] + ni[1] * gx[1] + ni[2] * gx[2]);
+            return;
+        }
+    }
+    double complex gw[3], dip;
+    wave_part(s, pj, xi_, nu, 1, &out[0], gw, &dip);
+    out[1] = -dip;
+    if (!both)
+        return;
+    const bem_panel *pi = s->p + i;
+    double xj_[3] = {fx * pj->c[0], fy * pj->c[1], pj->c[2]};
+    wave_part(s, pi, xj_, nu, 1, &out[2], gw, &dip);
+    out[3] = -dip;
+}
+
+/* Tiles of TILE x TILE entries: a thread writes whole tiles, so that no two
+ * share a cache line but at a tile's edge, and the mirrored entries (j, i)
+ * of a tile go to nearby memory. */
+enum { TILE = 32 };
+
+/* The entries of rows [i0, i1) and columns [j0, j1) of the direct
+ * formulation, and of panel rows (lid = 0) their mirror (j, i) too, only
+ * j >= i then: the wave part, plus the frequency-independent part from the
+ * cache, which build = 1 fills first. */
+static void direct_tile(solver *s, double nu, size_t i0, size_t i1, size_t j0, size_t j1,
+                        int lid, int build)
+{
+    size_t n = s->n, m = s->m;
+    double wl = lid ? s->lid_weight : 1.0;
+    for (size_t j = j0; j < j1; j++)
+        for (size_t i = i0; i < i1; i++) {
+            if (!lid && j < i)
+                continue;
+            int both = !lid && j > i;
+            const double *ci = i < n ? s->p[i].c : s->lid[i - n], *cj = s->p[j].c;
+            double complex kc[2][MAX_CLS] = {{0}}, sc[2][MAX_CLS] = {{0}};
+            double rs[2][MAX_CLS] = {{0}}, rd[2][MAX_CLS] = {{0}};
+            for (int k = 0; k < s->nimg; k++) {
+                double complex e[4] = {0, 0, 0, 0};
+                wave_entries(s, i, j, k, nu, both, e);
+                double r[2] = {0, 0}, q[2] = {0, 0};
+                if (build) {
+                    double fx = s->img_fx[k], fy = s->img_fy[k];
+                    double x[3] = {fx * ci[0], fy * ci[1], ci[2]};
+                    rankine_entry(s, s->p + j, x, k == 0 && i == j, r);
+                    if (both) {
+                        double y[3] = {fx * cj[0], fy * cj[1], cj[2]};
+                        rankine_entry(s, s->p + i, y, 0, q);
+                    }
+                }
+                for (int c = 0; c < s->ncls; c++) {
+                    double chi = s->chi[c][k];
+                    sc[0][c] += chi * e[0];
+                    kc[0][c] += chi * e[1];
+                    sc[1][c] += chi * e[2];
+                    kc[1][c] += chi * e[3];
+                    rs[0][c] += chi * r[0];
+                    rd[0][c] += chi * r[1];
+                    rs[1][c] += chi * q[0];
+                    rd[1][c] += chi * q[1];
+                }
+            }
+            for (int c = 0; c < s->ncls; c++) {
+                size_t a = i + j * m, b = j + i * m;
+                if (build) {
+                    s->rank_S[c][a] = rs[0][c];
+                    s->rank_D[c][a] = rd[0][c] + (i == j ? 2.0 * M_PI : 0.0);
+                    if (both) {
+                        s->rank_S[c][b] = rs[1][c];
+                        s->rank_D[c][b] = rd[1][c];
+                    }
+                }
+                s->K[c][a] = wl * (s->rank_D[c][a] + kc[0][c]);
+                s->S[c][a] = wl * (s->rank_S[c][a] + sc[0][c]);
+                if (both) {
+                    s->K[c][b] = s->rank_D[c][b] + kc[1][c];
+                    s->S[c][b] = s->rank_S[c][b] + sc[1][c];
+                }
+            }
+        }
+}
+
+/* The direct formulation at a frequency: the frequency-independent part
+ * from the cache (built at the first frequency, again when the sea-bed
+ * image comes or goes, and for the lid's rows when its points change),
+ * plus the wave part.  The panel rows go over the upper triangle of tiles,
+ * each pair of panels filling (i, j) and (j, i); the lid's rows whole.
+ * A thread takes a row of tiles at a time. */
+static void assemble_direct_wave(solver *s, double nu)
+{
+    size_t n = s->n, nt = (n + TILE - 1) / TILE, nlt = (s->rows - n + TILE - 1) / TILE;
+    int same = s->rank_body && s->rank_finite == s->finite_green;
+    int build_body = !same, build_lid = !same || s->rank_nl != s->nl || s->rank_grid != s->grid;
+    long long items = (long long)(nt + nlt);
+#ifdef _OPENMP
+    int nthr = s->threads > 0 ? s->threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(nthr) schedule(dynamic, 1)
+#endif
+    for (long long it = 0; it < items; it++) {
+        size_t t = (size_t)it;
+        if (t < nt) {
+            size_t i0 = t * TILE, i1 = i0 + TILE < n ? i0 + TILE : n;
+            for (size_t jt = t; jt < nt; jt++)
+                direct_tile(s, nu, i0, i1, jt * TILE, jt * TILE + TILE < n ? jt * TILE + TILE : n,
+                            0, build_body);
+        } else {
+            size_t i0 = n + (t - nt) * TILE, i1 = i0 + TILE < s->rows ? i0 + TILE : s->rows;
+            for (size_t jt = 0; jt < nt; jt++)
+                direct_tile(s, nu, i0, i1, jt * TILE, jt * TILE + TILE < n ? jt * TILE + TILE : n,
+                            1, build_lid);
+        }
+    }
+    s->rank_body = 1;
+    s->rank_finite = s->finite_green;
+    if (s->rows > n) {
+        s->rank_nl = s->nl;
+        s->rank_grid = s->grid;
+    }
+}
+
 /* Fills the class matrices S (potential) and K: for the source
  * formulation the normal velocity dS/dn_i (with the -2 pi self term), for
  * the direct one 2 pi delta_ij - int dG/dn_xi dS. */
 static void assemble(solver *s, double nu, problem_kind kind)
 {
     size_t n = s->n, m = s->m;
-    long long nn = (long long)m;
+    long long nn = (long long)s->rows;
     static const double up[3] = {0, 0, 1};
+    if (s->direct && kind == KIND_WAVE) {
+        assemble_direct_wave(s, nu);
+        return;
+    }
 #ifdef _OPENMP
     int nthr = s->threads > 0 ? s->threads : omp_get_max_threads();
 #pragma omp parallel for num_threads(nthr) schedule(dynamic, 4)
@@ -372,12 +598,6 @@ static void incident(const solver *s, double omega, double k, double beta_deg,
 
 /* ---- one frequency ---------------------------------------------------------------------- */
 
-static int lapack_fail(hk_error *err, const char *what, lapack_int info, double omega)
-{
-    return hk_fail(err, HK_EINVAL, "omega = %g rad/s: %s failed (info %d)%s", omega, what,
-                   (int)info, info > 0 ? ": the system is singular" : "");
-}
-
 /* Right-hand sides of class c: the modes' normals, then the diffraction
  * problems' symmetric parts. */
 static void fill_rhs(solver *s, int c, double omega, double k, size_t nb, double complex *B)
@@ -401,20 +621,17 @@ static void fill_rhs(solver *s, int c, double omega, double k, size_t nb, double
         }
 }
 
-/* Potentials phi = S sigma of class c for its ncol columns. */
+/* Potentials phi = S sigma of class c for its ncol columns (rows in use;
+ * the rest of phi is 0). */
 static void potentials(const solver *s, int c, size_t ncol, const double complex *sigma,
                        double complex *phi)
 {
-    size_t n = s->n, ld = s->m;
+    size_t ld = s->m;
+    const double complex one = 1, zero = 0;
     memset(phi, 0, ld * ncol * sizeof *phi);
-    for (size_t m = 0; m < ncol; m++)
-        for (size_t j = 0; j < n; j++) {
-            double complex sj = sigma[j + m * ld];
-            const double complex *col = s->S[c] + j * ld;
-            double complex *out = phi + m * ld;
-            for (size_t i = 0; i < ld; i++)
-                out[i] += col[i] * sj;
-        }
+    if (ncol)
+        cblas_zgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, (int)s->rows, (int)ncol, (int)s->n,
+                    &one, s->S[c], (int)ld, sigma, (int)ld, &zero, phi, (int)ld);
 }
 
 /* Radiation force coefficients F[m][j] = -rho int phi_j n_m dS (full body). */
@@ -539,6 +756,38 @@ static void keep_potentials(const solver *s, bem_results *res, size_t iw)
         }
 }
 
+/* The lid points of a frequency: a grid of a quarter of the shortest
+ * interior wave an irregular frequency up to omega can have (its
+ * horizontal wavenumber is at most nu = omega^2 / g, lid.c), when that is
+ * coarser than the finest grid, else the finest; the mesh's own lid
+ * panels and the limits always have the finest. */
+static int choose_lid(solver *s, double omega, problem_kind kind, hk_error *err)
+{
+    double nu = omega * omega / s->g, step = 0.25 * 2.0 * M_PI / nu;
+    s->lid = s->lid_fine;
+    s->nl = s->nl_fine;
+    s->grid = s->grid_fine;
+    if (kind != KIND_WAVE || s->lid_fine_only || s->grid_fine == 0 || !(step > s->grid_fine))
+        return HK_OK;
+    if (!s->lid_coarse || step != s->grid_coarse) {
+        free(s->lid_coarse);
+        s->lid_coarse = NULL;
+        s->nl_coarse = 0;
+        double used = 0;
+        int rc = bem_lid_points(s->hull, step, &s->lid_coarse, &s->nl_coarse, &used, err);
+        if (rc)
+            return rc;
+        s->grid_coarse = step;
+        s->grid_used = used;
+    }
+    if (s->nl_coarse > 0 && s->nl_coarse <= s->nl_fine) {
+        s->lid = (const double(*)[3])s->lid_coarse;
+        s->nl = s->nl_coarse;
+        s->grid = s->grid_used;
+    }
+    return HK_OK;
+}
+
 static int solve_one(solver *s, double omega, problem_kind kind, double complex F[36],
                      bem_results *res, size_t iw, hk_error *err)
 {
@@ -562,7 +811,20 @@ static int solve_one(solver *s, double omega, problem_kind kind, double complex 
         k = nu;
 #endif
     }
-    size_t nb = kind == KIND_WAVE ? s->nb : 0, n = s->n;
+    size_t nb = kind == KIND_WAVE ? s->nb : 0, n = s->n, ld = s->m;
+    /* the lid's rows only where an irregular frequency may be */
+    s->rows = n;
+    if (s->nl_fine && omega >= s->lid_from) {
+        int rc = choose_lid(s, omega, kind, err);
+        if (rc)
+            return hk_fail_prefix(err, rc, "omega = %g rad/s: the lid", omega);
+        s->rows = n + s->nl;
+        /* each point stands for the area grid^2 of the lid */
+        s->lid_weight = s->grid > 0 && s->grid_fine > 0 ? s->grid / s->grid_fine : 1.0;
+        res->nlid_used++;
+        if (!res->nlid_fewest || s->nl < res->nlid_fewest)
+            res->nlid_fewest = s->nl;
+    }
     double t0 = now_seconds();
     /* the deep-water table, once a run (counted in the first assembly):
      * it costs about as much as 4e5 direct evaluations, so small meshes
@@ -585,33 +847,23 @@ static int solve_one(solver *s, double omega, problem_kind kind, double complex 
             for (size_t q = 0; q < s->m * ncol; q++)
                 P[q] = -P[q];
         }
-        if (s->nl) { /* the lid's extra equations: least squares (QR) */
-            if (ncol == 0)
-                continue;
-            lapack_int info = LAPACKE_zgels(LAPACK_COL_MAJOR, 'N', (lapack_int)s->m,
-                                            (lapack_int)n, (lapack_int)ncol, s->K[c],
-                                            (lapack_int)s->m, P, (lapack_int)s->m);
-            if (info)
-                return lapack_fail(err, "least-squares solve (zgels)", info, omega);
-            int rc = bem_note_rcond(res, omega, iw, c, bem_qr_rcond(n, s->K[c], s->m), err);
-            if (rc) /* condition.c */
-                return rc;
-            continue;
-        }
-        double norm1 = bem_norm1(n, s->K[c], n);
-        lapack_int info = LAPACKE_zgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n,
-                                         s->K[c], (lapack_int)n, s->ipiv);
-        if (info)
-            return lapack_fail(err, "LU factorisation (zgetrf)", info, omega);
-        int rc = bem_note_rcond(res, omega, iw, c, bem_lu_rcond(n, s->K[c], n, norm1), err);
+        /* the lid's extra equations: least squares (QR), else an LU */
+        double rcond = 0;
+        int refined = 0;
+        double complex *X = s->direct ? P : B;
+        int rc = s->rows > n ? bem_dense_lsq(s->rows, n, ncol, s->K[c], ld, X, ld, s->work,
+                                             &rcond, &refined, err)
+                             : bem_dense_lu(n, ncol, s->K[c], ld, X, ld, s->work, &rcond,
+                                            &refined, err);
+        if (rc)
+            return hk_fail_prefix(err, rc, "omega = %g rad/s", omega);
+        res->nrefined += (size_t)refined;
+        res->nfactored++;
+        rc = bem_note_rcond(res, omega, iw, c, rcond, err);
         if (rc) /* condition.c */
             return rc;
         if (ncol == 0)
             continue;
-        info = LAPACKE_zgetrs(LAPACK_COL_MAJOR, 'N', (lapack_int)n, (lapack_int)ncol, s->K[c],
-                              (lapack_int)n, s->ipiv, s->direct ? P : B, (lapack_int)n);
-        if (info)
-            return lapack_fail(err, "solve (zgetrs)", info, omega);
         if (!s->direct)
             potentials(s, c, ncol, B, P);
     }
@@ -674,6 +926,44 @@ static int check_options(const bem_options *o, hk_error *err)
     return HK_OK;
 }
 
+/* The frequencies the Green functions can take for a body of size L (the
+ * diagonal of its panels' box): nu L from 1e-10 to 1e6 (far beyond
+ * either end the limits are the answer, and the wave terms lose their
+ * digits or overflow), and in finite depth nu h >= 1e-8 (green_finite.c). */
+#define NU_SIZE_MIN 1e-10
+#define NU_SIZE_MAX 1e6
+#define NU_DEPTH_MIN 1e-8
+
+static int check_frequency_range(const bem_options *o, const bem_panel *p, size_t n,
+                                 hk_error *err)
+{
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t i = 0; i < n; i++)
+        for (int c = 0; c < 3; c++) {
+            lo[c] = fmin(lo[c], p[i].c[c]);
+            hi[c] = fmax(hi[c], p[i].c[c]);
+        }
+    double L = fmax(hypot(hypot(hi[0] - lo[0], hi[1] - lo[1]), hi[2] - lo[2]), p[0].radius);
+    for (size_t k = 0; k < o->nomega; k++) {
+        double w = o->omega[k], nu = w * w / o->g;
+        if (nu * L < NU_SIZE_MIN)
+            return hk_fail(err, HK_EINVAL, "omega = %g rad/s: too low for the Green function "
+                           "(nu L = %g < %g, L = %g m the body's size); the zero-frequency "
+                           "limit, omega = 0, is what it tends to", w, nu * L, NU_SIZE_MIN, L);
+        if (isfinite(o->depth) && nu * o->depth < NU_DEPTH_MIN)
+            return hk_fail(err, HK_EINVAL, "omega = %g rad/s: too low for the finite-depth Green "
+                           "function (nu h = %g < %g, omega < %g rad/s in %g m); the "
+                           "zero-frequency limit, omega = 0, is what it tends to", w,
+                           nu * o->depth, NU_DEPTH_MIN, sqrt(NU_DEPTH_MIN * o->g / o->depth),
+                           o->depth);
+        if (nu * L > NU_SIZE_MAX)
+            return hk_fail(err, HK_EINVAL, "omega = %g rad/s: too high for the Green function "
+                           "(nu L = %g > %g, L = %g m the body's size); the infinite-frequency "
+                           "limit, omega = inf, is what it tends to", w, nu * L, NU_SIZE_MAX, L);
+    }
+    return HK_OK;
+}
+
 static int alloc_results(bem_results **out, const bem_options *o, hk_error *err)
 {
     bem_results *r = calloc(1, sizeof *r);
@@ -707,14 +997,35 @@ static void free_solver(solver *s)
     for (int c = 0; c < MAX_CLS; c++) {
         free(s->K[c]);
         free(s->S[c]);
+        free(s->rank_S[c]);
+        free(s->rank_D[c]);
     }
-    free(s->ipiv);
     free(s->rhs);
     free(s->phi);
     bem_green_deep_tab_free(s->deep_tab);
+    free(s->lid_coarse);
+    bem_dense_work_free(s->work);
 #ifdef BEM_HAVE_FINITE
     bem_green_fd_free(s->fd);
 #endif
+}
+
+/* The big matrices: on Linux in huge pages where the kernel offers them
+ * (transparent_hugepage "madvise"): first touching some 100 MB in 4 kB
+ * pages costs a second of system time per run.  free() releases them. */
+static void *alloc_matrix(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const size_t huge = (size_t)2 << 20;
+    if (bytes >= 4 * huge) {
+        void *p = NULL;
+        if (posix_memalign(&p, huge, bytes) != 0)
+            return NULL;
+        madvise(p, bytes, MADV_HUGEPAGE); /* advice only: its failure changes nothing */
+        return p;
+    }
+#endif
+    return malloc(bytes);
 }
 
 static int alloc_solver(solver *s, size_t n, hk_error *err)
@@ -722,19 +1033,25 @@ static int alloc_solver(solver *s, size_t n, hk_error *err)
     if (s->m > 46000)
         return hk_fail(err, HK_EINVAL, "%zu panels: too many for a dense solve", n);
     for (int c = 0; c < s->ncls; c++) {
-        s->K[c] = malloc(s->m * n * sizeof(double complex));
-        s->S[c] = malloc(s->m * n * sizeof(double complex));
+        s->K[c] = alloc_matrix(s->m * n * sizeof(double complex));
+        s->S[c] = alloc_matrix(s->m * n * sizeof(double complex));
         if (!s->K[c] || !s->S[c])
             return hk_fail(err, HK_ENOMEM, "out of memory for %d matrices of %zu x %zu",
                            2 * s->ncls, n, n);
+        if (!s->direct)
+            continue;
+        s->rank_S[c] = alloc_matrix(s->m * n * sizeof(double));
+        s->rank_D[c] = alloc_matrix(s->m * n * sizeof(double));
+        if (!s->rank_S[c] || !s->rank_D[c])
+            return hk_fail(err, HK_ENOMEM, "out of memory for %d matrices of %zu x %zu",
+                           4 * s->ncls, s->m, n);
     }
     size_t cols = (size_t)s->ncls * s->m * (6 + s->nb);
-    s->ipiv = malloc(n * sizeof *s->ipiv);
     s->rhs = malloc(cols * sizeof *s->rhs);
     s->phi = malloc(cols * sizeof *s->phi);
-    if (!s->ipiv || !s->rhs || !s->phi)
+    if (!s->rhs || !s->phi)
         return hk_fail(err, HK_ENOMEM, "out of memory for the right-hand sides");
-    return HK_OK;
+    return bem_dense_work_new(s->m, n, 6 + s->nb, &s->work, err);
 }
 
 static void store_radiation(const double complex F[36], double omega, double *a, double *b)
@@ -816,6 +1133,8 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
         if (mesh->v[3 * i + 2] < -opt->depth)
             rc = hk_fail(err, HK_EINVAL, "vertex %zu: below the sea bed (z = %g m, depth %g m)",
                          i + 1, mesh->v[3 * i + 2], opt->depth);
+    if (!rc)
+        rc = check_frequency_range(opt, panels, hull.np, err);
     s.p = panels;
     s.n = s.m = hull.np;
     int use_lid = opt->lid && opt->formulation == BEM_DIRECT;
@@ -824,7 +1143,7 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
     } else if (!rc && use_lid) {
         free(lid);
         lid = NULL;
-        rc = bem_lid_points(&hull, &lid, &s.nl, err);
+        rc = bem_lid_points(&hull, 0.0, &lid, &s.nl, &s.grid_fine, err);
     }
     if (rc) {
         free(hull.p);
@@ -832,7 +1151,9 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
         free(panels);
         return rc;
     }
-    s.lid = (const double(*)[3])lid;
+    s.lid = s.lid_fine = (const double(*)[3])lid;
+    s.nl_fine = s.nl;
+    s.hull = &hull;
     s.m = s.n + s.nl;
     s.rho = opt->rho;
     s.g = opt->g;
@@ -842,6 +1163,11 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
     s.heading = opt->heading;
     s.nb = opt->nheading;
     setup_symmetry(&s, mesh->isx != 0, mesh->isy != 0);
+    double bound = bem_irregular_bound(panels, s.n, s.nimg, s.g);
+    s.lid_from = !s.nl_fine                ? INFINITY
+                 : opt->lid == BEM_LID_AUTO ? BEM_LID_MARGIN * bound
+                                            : 0.0;
+    s.lid_fine_only = opt->lid == BEM_LID_FINE;
     rc = alloc_solver(&s, s.n, err);
     if (!rc)
         rc = alloc_results(&res, opt, err);
@@ -849,6 +1175,8 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
         res->npanels = s.n;
         res->nlid = s.nl;
         res->nlid_panels = nlid_panels;
+        res->irregular_bound = bound;
+        res->lid_from = s.lid_from;
         for (size_t i = 0; i < s.n; i++) {
             double d[3];
             for (int c = 0; c < 3; c++)

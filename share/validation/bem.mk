@@ -11,13 +11,17 @@
 #   loads      0.01 .. 1.2 rad/s in 0.01 (LSTEP, LMAX), headings
 #              90 135 180 225 270 (the model tests' wave loads) -> loads.hdb
 #   plots      A(w), B(w), |X(w)| and the drift as PNG (needs gnuplot)
+#   moored     runs.mk's moored runs (SEEDS x MOOR_HEADINGS, default the
+#              study's ten seeds at 180 135 90) on radiation-irf.hdb instead
+#              of the imported WAMIT data -> OUT/runs/h<heading>-s<seed>.hdb
 #   all        radiation, irf and loads (the default)
 #
 # MESH (default the 2500-panel half hull), CHUNKS (default 8), THREADS
 # (OpenMP threads per bem, default 1: make -j spreads the chunks) and
 # BEMFLAGS (e.g. --no-lid) may be set.  CI=1 is the cheap setting the tests
 # run: the 600-panel hull, four radiation and two wave-load frequencies in
-# two chunks.  Times and what the chunks cost: share/doc/bem.md, "The tanker".
+# two chunks, and one 400 s moored run (seed 1, head seas).  Times and
+# what the chunks cost: share/doc/bem.md, "The tanker".
 
 SELF := $(abspath $(lastword $(MAKEFILE_LIST)))
 TOP  := $(dir $(SELF))../..
@@ -42,6 +46,9 @@ WMAX   ?= 1.2
 LSTEP  ?= 0.4
 LMAX   ?= 0.8
 CHUNKS ?= 2
+SEEDS  ?= 1
+MOOR_HEADINGS ?= 180
+MOORFLAGS ?= --duration 400
 endif
 MESH     ?= $(TOP)/meshes/tanker-200kdwt-2500.gdf
 STEP     ?= 0.005
@@ -53,6 +60,9 @@ THREADS  ?= 1
 HEADINGS ?= 90,135,180
 LHEADINGS ?= 90,135,180,225,270
 BEMFLAGS ?=
+SEEDS    ?= 1 2 3 4 5 6 7 8 9 10
+MOOR_HEADINGS ?= 180 135 90
+MOORFLAGS ?=
 , := ,
 
 # $(call omegas,STEP,MAX,K,N): the frequencies i STEP, i = 1 .. MAX/STEP, of
@@ -74,7 +84,7 @@ BEM = OMP_NUM_THREADS=$(THREADS) $(call tool,bem) --threads $(THREADS) --depth $
 # NAME.log (shown when it fails).
 bem = $(BEM) $(2) -o $@ $< 2> $(OUT)/$(1).log || { cat $(OUT)/$(1).log; exit 1; }
 
-.PHONY: all radiation irf loads plots omegas clean
+.PHONY: all radiation irf loads plots omegas moored clean
 .DELETE_ON_ERROR:
 all: radiation irf loads
 radiation: $(OUT)/radiation.hdb
@@ -109,6 +119,13 @@ $(OUT)/loads.hdb: $(foreach k,$(KS),$(OUT)/loads-$(k).hdb)
 
 $(OUT)/radiation-irf.hdb: $(OUT)/radiation.hdb $(if $(BIN),$(BIN)/irf)
 	$(call tool,irf) -o $@ $< 2> $(OUT)/irf.log || { cat $(OUT)/irf.log; exit 1; }
+
+# ---- the moored ship on bem's own hydrodynamics ------------------------------
+# runs.mk with HYDRO: the radiation database holds the excitation and the
+# drift at HEADINGS, the impulse responses, the mass and the stiffness.
+moored: $(OUT)/radiation-irf.hdb
+	$(MAKE) -f $(TOP)/share/validation/runs.mk $(if $(BIN),B=$(BIN)) OUT=$(OUT)/runs \
+	    HYDRO=$(abspath $<) HEADINGS="$(MOOR_HEADINGS)" SEEDS="$(SEEDS)" MOORFLAGS="$(MOORFLAGS)"
 
 # ---- plots (gnuplot) --------------------------------------------------------
 # radiation.dat: omega, A11 .. A66, B11 .. B66 (the diagonals);
@@ -189,3 +206,4 @@ $(PNGS) &: $(OUT)/radiation.dat $(OUT)/loads.dat
 clean:
 	rm -f $(OUT)/mesh.hdb $(OUT)/limits.hdb $(OUT)/radiation*.hdb $(OUT)/loads*.hdb \
 	    $(OUT)/*.log $(OUT)/*.dat $(OUT)/plots.gp $(PNGS)
+	rm -rf $(OUT)/runs

@@ -7,6 +7,8 @@
 # Every run is OUT/h<heading>-s<seed>.hdb; `make -f ... clean` removes OUT.
 # The hydrodynamics (wamit2db | irf) are made once; each heading's waves
 # and second-order loads once; each seed redraws the phases in moorstep.
+# HYDRO=FILE.hdb takes the hydrodynamics with their impulse responses from
+# that database instead (bem.mk's radiation-irf.hdb: `make -f bem.mk moored`).
 B ?= build/tools
 OUT ?= runs
 TOP := $(dir $(lastword $(MAKEFILE_LIST)))../..
@@ -15,14 +17,19 @@ BERTH ?= $(TOP)/share/berth/tanker-berth.yaml
 HEADINGS ?= 180 135 90
 SEEDS ?= 1 2 3 4 5 6 7 8 9 10
 MOORFLAGS ?=
+HYDRO ?=
 
 RUNS := $(foreach h,$(HEADINGS),$(foreach s,$(SEEDS),$(OUT)/h$(h)-s$(s).hdb))
 
 all: $(RUNS)
 
-$(OUT)/hydro.hdb:
+$(OUT)/hydro.hdb: $(HYDRO)
 	mkdir -p $(OUT)
+ifeq ($(HYDRO),)
 	$(B)/wamit2db -q $(DATA) | $(B)/irf -q > $@.tmp && mv $@.tmp $@
+else
+	cp $(HYDRO) $@.tmp && mv $@.tmp $@
+endif
 
 $(OUT)/waves-h%.hdb: $(OUT)/hydro.hdb
 	$(B)/spec-bin -q --spectrum jonswap --hs 2.6 --tp 10 --bins 15 \

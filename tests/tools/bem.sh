@@ -30,8 +30,18 @@ grep -q '36 panels (ISX 1, ISY 1: 4 systems of 36), 3 frequencies, 3 headings' b
 grep -q 'Haskind against pressure' b.err || fail "no Haskind line: $(cat b.err)"
 grep -q 'damping against the radiated energy flux: largest relative difference' b.err \
     || fail "no energy line: $(cat b.err)"
-grep -q 'irregular frequencies removed: [0-9]* interior waterplane points' b.err \
+# the lid from 0.9 times the bound on the first irregular frequency, for a
+# hemisphere of radius 5 m sqrt(g j01 / R) = 2.172 rad/s (less the faceting)
+grep -Eq 'irregular frequencies removed from 1\.9[5-7][0-9]* rad/s up \(none can lie below 2\.1[6-8][0-9]* rad/s, the body.s bound\): ([0-9]+ to )?[0-9]+ interior waterplane points \(least squares\) at 2 of 5 solves' b.err \
     || fail "no lid by default: $(cat b.err)"
+"$BEM" --lid always --omega 1 --heading 0 mesh.hdb -o always.hdb 2> l.err || fail "--lid always: $(cat l.err)"
+grep -Eq 'irregular frequencies removed: ([0-9]+ to )?[0-9]+ interior waterplane points' l.err \
+    || fail "--lid always: $(cat l.err)"
+"$BEM" --lid fine --omega 1 --heading 0 mesh.hdb -o fine.hdb 2> l.err || fail "--lid fine: $(cat l.err)"
+grep -Eq 'irregular frequencies removed: [0-9]+ interior waterplane points' l.err \
+    || fail "--lid fine: $(cat l.err)"
+"$BEM" --lid sometimes mesh.hdb > /dev/null 2> l.err; rc=$?
+[ $rc -eq 2 ] && grep -q 'lid takes auto, always or fine' l.err || fail "--lid sometimes: rc $rc: $(cat l.err)"
 "$BEM" --no-lid --omega 1 --heading 0 mesh.hdb -o nolid.hdb 2> n.err || fail "--no-lid: $(cat n.err)"
 grep -q 'irregular frequencies not removed (--no-lid)' n.err || fail "--no-lid: $(cat n.err)"
 # heave at Ka = 1: mu33 = 0.4284, lambda33 = 0.2484 (Hulme), within 5 % here

@@ -77,6 +77,15 @@ expect 2 "--no-limits with 0 or inf in --omega" --omega 0,1 --no-limits mesh.hdb
 expect 2 "--depth: expected a positive depth" --depth 0 mesh.hdb
 expect 2 "--heading: 1e+300: headings must lie within -720 .. 720 deg" --heading 0,1e300 mesh.hdb
 expect 2 "--depth: expected a positive depth" --depth nan mesh.hdb
+expect 2 "--heading: 0 and 360 deg are the same direction" --heading 0,90,360 mesh.hdb
+expect 2 "--heading: -90 and 270 deg are the same direction" --heading -90,0,270 mesh.hdb
+expect 2 "--heading: 1e-10 and 360 deg are the same direction" --heading 1e-10,180,360 mesh.hdb
+# frequencies the Green functions cannot take: an error naming them and the limit to use
+expect 1 "omega = 1e-150 rad/s: too low" --omega 1e-150 --heading 0 mesh.hdb
+grep -qF -- "omega = 0" bad.err || fail "no hint to the zero-frequency limit: $(cat bad.err)"
+expect 1 "omega = 1e-09 rad/s: too low" --depth 10 --omega 1e-9 --heading 0 mesh.hdb
+expect 1 "omega = 1e+100 rad/s: too high" --omega 1e100 --heading 0 mesh.hdb
+grep -qF -- "omega = inf" bad.err || fail "no hint to the infinite-frequency limit: $(cat bad.err)"
 
 # a mesh above the free surface, a depth less than the draught, an open mesh
 awk 'NR == 1 { print; next } NF == 4 { printf "%s %s %s %.12g\n", $1, $2, $3, $4 + 1; next }

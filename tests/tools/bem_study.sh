@@ -69,5 +69,22 @@ mk -q all || fail "make would redo an up-to-date product"
 mk CHUNKS=5 -n all > chunks.txt 2>&1 && fail "CHUNKS=5 with 4 frequencies accepted"
 grep -q 'CHUNKS=5 must be' chunks.txt || fail "CHUNKS=5: $(cat chunks.txt)"
 
+# bem's own hydrodynamics through spec-bin, qtf-newman and moorstep at the
+# study's berth, as the imported WAMIT data go (runs.mk with HYDRO): motions
+# finite and of a sensible size, the lines loaded beyond their pretension
+mk moored > moored.txt 2>&1 || { cat moored.txt; fail "make CI=1 moored failed"; }
+run=$out/runs/h180-s1.hdb
+"$hdb" check "$run" > /dev/null 2> c.err || fail "moored run: $(cat c.err)"
+for r in ts/time ts/motion ts/line_tension ts/fender_force stats/motion stats/line_tension; do
+    "$hdb" ls "$run" | grep -Eq "^$r " || fail "moored run: no $r"
+done
+"$hdb" cat "$run" ts/motion | awk 'NF == 6 { for (i = 1; i <= 6; i++) { if ($i !~ /^-?[0-9.]+(e[-+][0-9]+)?$/) bad++;
+        a = $i < 0 ? -$i : $i; if (a > m[i]) m[i] = a } n++ }
+    END { exit !(n == 4001 && !bad && m[1] < 5 && m[2] < 5 && m[3] < 5 && m[4] < 0.2 && m[5] < 0.2 && m[6] < 0.2) }' ||
+    fail "moored run: motions not finite or too large"
+"$hdb" cat "$run" ts/line_tension | awk 'NF == 4 { for (i = 1; i <= 4; i++) if ($i > m) m = $i }
+    END { exit !(m > 1.01 * 196133 && m < 1e8) }' || fail "moored run: line tensions out of range"
+mk moored 2>&1 | grep -q "Nothing to be done" || fail "a second make moored did something"
+
 [ "$fails" -eq 0 ] && echo "bem_study.sh: ok"
 exit $((fails > 0))

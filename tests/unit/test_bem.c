@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <lapacke.h>
+
 #include "bem.h"
 #include "bem_testmesh.h"
 #include "bem_internal.h"
@@ -591,6 +593,103 @@ static void test_bad_input(void)
     hk_mesh_free(m);
 }
 
+/* ---- the dense solves (dense.c) ------------------------------------------------- */
+
+static double complex random_entry(unsigned *state)
+{
+    *state = *state * 1103515245u + 12345u;
+    double a = (*state >> 8) / 16777216.0 - 0.5;
+    *state = *state * 1103515245u + 12345u;
+    double b = (*state >> 8) / 16777216.0 - 0.5;
+    return a + I * b;
+}
+
+/* max |x - y| / max |y| over n x ncol (leading dimensions ldx, ldy) */
+static double max_rel(const double complex *x, size_t ldx, const double complex *y, size_t ldy,
+                      size_t n, size_t ncol)
+{
+    double d = 0, m = 0;
+    for (size_t c = 0; c < ncol; c++)
+        for (size_t i = 0; i < n; i++) {
+            d = fmax(d, cabs(x[i + c * ldx] - y[i + c * ldy]));
+            m = fmax(m, cabs(y[i + c * ldy]));
+        }
+    return d / m;
+}
+
+/* m x n matrix (m >= n): random, plus 4 on the diagonal; with near = 1 its
+ * column 1 is column 0 plus 1e-10 of noise (condition about 1e10, beyond
+ * single precision's refinement) */
+static double complex *dense_matrix(size_t m, size_t n, int near, unsigned seed)
+{
+    double complex *a = malloc(m * n * sizeof *a);
+    if (!a)
+        return NULL;
+    for (size_t i = 0; i < m * n; i++)
+        a[i] = random_entry(&seed);
+    for (size_t i = 0; i < n; i++)
+        a[i + i * m] += 4.0;
+    for (size_t i = 0; near && i < m; i++)
+        a[i + m] = a[i] + 1e-10 * random_entry(&seed);
+    return a;
+}
+
+static void test_dense_one(size_t m, size_t n, int near)
+{
+    const size_t ncol = 3;
+    double complex *a = dense_matrix(m, n, near, 7u + (unsigned)m), *a2 = dense_matrix(m, n, near, 7u + (unsigned)m);
+    double complex *b = malloc(m * ncol * sizeof *b), *b2 = malloc(m * ncol * sizeof *b2);
+    CHECK(a && a2 && b && b2);
+    if (!a || !a2 || !b || !b2)
+        goto done;
+    unsigned seed = 99;
+    for (size_t i = 0; i < m * ncol; i++)
+        b[i] = b2[i] = random_entry(&seed);
+    double rcond = -1;
+    int refined = -1;
+    hk_error err;
+    bem_dense_work *w = NULL;
+    CHECK(bem_dense_work_new(m, n, ncol, &w, &err) == HK_OK);
+    int rc = m > n ? bem_dense_lsq(m, n, ncol, a, m, b, m, w, &rcond, &refined, &err)
+                   : bem_dense_lu(n, ncol, a, m, b, m, w, &rcond, &refined, &err);
+    CHECK(rc == HK_OK);
+    /* a system bigger than the workspace is refused, not overrun */
+    CHECK(bem_dense_lu(n + 1, ncol, a, m, b, m, w, &rcond, &refined, &err) == HK_EINVAL);
+    bem_dense_work_free(w);
+    /* the reference: LAPACK in double precision */
+    lapack_int *ipiv = malloc(n * sizeof *ipiv);
+    CHECK(ipiv != NULL);
+    if (!ipiv)
+        goto done;
+    if (m > n)
+        CHECK(LAPACKE_zgels(LAPACK_COL_MAJOR, 'N', (lapack_int)m, (lapack_int)n, (lapack_int)ncol,
+                            a2, (lapack_int)m, b2, (lapack_int)m) == 0);
+    else
+        CHECK(LAPACKE_zgesv(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)ncol, a2, (lapack_int)m,
+                            ipiv, b2, (lapack_int)m) == 0);
+    free(ipiv);
+    double d = max_rel(b, m, b2, m, n, ncol);
+    printf("dense %s %zu x %zu%s: refined %d, rcond %.2g, against double precision %.2g\n",
+           m > n ? "least squares" : "LU", m, n, near ? " (condition ~1e10)" : "", refined, rcond,
+           d);
+    CHECK(refined == !near);
+    CHECK(near ? rcond < 1e-8 : rcond > 1e-4);
+    CHECK(d < (near ? 1e-4 : 1e-12));
+done:
+    free(a);
+    free(a2);
+    free(b);
+    free(b2);
+}
+
+static void test_dense(void)
+{
+    test_dense_one(120, 120, 0);
+    test_dense_one(150, 120, 0);
+    test_dense_one(120, 120, 1);
+    test_dense_one(150, 120, 1);
+}
+
 int main(void)
 {
     test_rankine();
@@ -599,6 +698,7 @@ int main(void)
     test_hemisphere();
     test_lid();
     test_lid_panels();
+    test_dense();
 #ifdef BEM_HAVE_FINITE
     test_finite_depth();
 #endif

@@ -573,6 +573,73 @@ static void check_wavenumber_and_errors(void)
     }
 }
 
+/* bem_green_finite_pair: its x-gradient is bem_green_finite's, its
+ * xi-gradient that of the swapped call (Gw is symmetric), near (R < h, the
+ * table) and far (John's series), for points above, below and level. */
+static void check_pair(void)
+{
+    double worst = 0;
+    for (int n = 0; n < NNUH; n++) {
+        const bem_green_fd *c = ctx_of[n];
+        if (!c)
+            continue;
+        const double R[] = {0.05 * H, 0.4 * H, 0.99 * H, 1.01 * H, 3 * H, 20 * H};
+        const double zz[][2] = {{-0.1 * H, -0.3 * H}, {-0.9 * H, -0.2 * H}, {-0.5 * H, -0.5 * H},
+                                {0.0, -0.7 * H}};
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 4; j++) {
+                double x[3] = {0.6 * R[i] + 1, 0.8 * R[i] - 2, zz[j][0]}, xi[3] = {1, -2, zz[j][1]};
+                double complex v, gx[3], gxi[3], v1, g1[3], v2, g2[3];
+                bem_green_finite_pair(c, x, xi, &v, gx, gxi);
+                bem_green_finite(c, x, xi, &v1, g1);
+                bem_green_finite(c, xi, x, &v2, g2);
+                double scale = cabs(v1) + 1.0 / H;
+                worst = fmax(worst, cabs(v - v1) / scale);
+                for (int k = 0; k < 3; k++) {
+                    double gs = cabs(g1[0]) + cabs(g1[1]) + cabs(g1[2]) + cabs(g2[0]) +
+                                cabs(g2[1]) + cabs(g2[2]) + 1.0 / (H * H);
+                    worst = fmax(worst, cabs(gx[k] - g1[k]) / gs);
+                    worst = fmax(worst, cabs(gxi[k] - g2[k]) / gs);
+                }
+            }
+    }
+    printf("pair evaluation against the single and the swapped call: max rel. difference %.2e\n",
+           worst);
+    CHECK(worst < 1e-9);
+    double out[3] = {1, 2, 0.5}, xi[3] = {0, 0, -1};
+    double complex v, gx[3], gxi[3];
+    if (ctx_of[0]) {
+        bem_green_finite_pair(ctx_of[0], out, xi, &v, gx, gxi);
+        CHECK(isnan(creal(v)) && isnan(creal(gxi[2])));
+    }
+}
+
+/* The propagating mode's J0 and J1 across libm's range, the table and
+ * the large-argument expansion (k0 R from 0.05 to 200): Im Gw(R) / Im Gw(0)
+ * = J0(k0 R), and the imaginary part of the horizontal gradient over that
+ * of Gw(0) is -k0 J1(k0 R). */
+static void check_bessel(void)
+{
+    double worst = 0;
+    for (int n = 3; n < NNUH; n++) {
+        const bem_green_fd *c = ctx_of[n];
+        if (!c)
+            continue;
+        double k0 = bem_wavenumber(sqrt(nuh_list[n] / H * 9.81), 9.81, H);
+        double complex g[3];
+        double P = -cimag(lib_gw(c, 0.0, -0.3 * H, -0.6 * H, g));
+        for (double x = 0.05; x < 200; x *= 1.013) {
+            double R = x / k0;
+            double complex v = lib_gw(c, R, -0.3 * H, -0.6 * H, g);
+            double gr = hypot(cimag(g[0]), cimag(g[1]));
+            worst = fmax(worst, fabs(-cimag(v) / P - j0(x)));
+            worst = fmax(worst, fabs(gr / (P * k0) - fabs(j1(x))));
+        }
+    }
+    printf("propagating mode's J0, J1 (k0 R 0.05..200): max abs. error %.2e\n", worst);
+    CHECK(worst < 1e-11);
+}
+
 static int eval_lines(void)
 {
     double nu, h, p[6];
@@ -611,6 +678,8 @@ int main(int argc, char **argv)
     check_gradient_and_symmetry();
     check_far_field();
     check_deep_limit();
+    check_pair();
+    check_bessel();
     for (int n = 0; n < NNUH; n++)
         bem_green_fd_free(ctx_of[n]);
     return check_summary("test_bem_green_finite");

@@ -89,6 +89,9 @@ static void test_box_irregular(void)
                "with it (%zu points); largest lid effect at %.4f rad/s\n",
                L, B, T, plain->npanels, w_irr, ra_p, rb_p, ra_l, rb_l, lid->nlid, omega[at]);
         CHECK(lid->nlid > 10);
+        CHECK(lid->lid_from == BEM_LID_MARGIN * lid->irregular_bound);
+        CHECK(lid->lid_from < omega[0] && lid->nlid_used == NW);
+        CHECK(plain->nlid_used == 0 && isinf(plain->lid_from));
         CHECK(fmax(ra_p, rb_p) > 0.5);      /* a spike without the lid */
         CHECK(ra_l < 0.01 && rb_l < 0.01);  /* none with it */
         CHECK(fmax(ra_l, rb_l) < 0.01 * fmax(ra_p, rb_p));
@@ -101,6 +104,43 @@ static void test_box_irregular(void)
     bem_results_free(plain);
     bem_results_free(lid);
     hk_mesh_free(m);
+}
+
+/* The lower bound on the first irregular frequency (lid.c) against the
+ * closed form of boxes, omega^2 = g kappa coth(kappa T), kappa = pi
+ * sqrt(1/L^2 + 1/B^2): below it always; within 3 % for a deep square box,
+ * where the Faber-Krahn inequality is nearly an equality; and the lid
+ * of the automatic choice at every frequency of the box barge's sweep. */
+static double box_bound(double L, double B, double T, double g)
+{
+    hk_mesh *m = bem_test_box(L, B, T, 8, 4, 4);
+    bem_panel *p = NULL;
+    hk_error err;
+    const double origin[3] = {0, 0, 0};
+    double bound = -1;
+    if (m && bem_panels_from_mesh(m, origin, &p, &err) == HK_OK)
+        bound = bem_irregular_bound(p, m->np, (1 + (m->isx != 0)) * (1 + (m->isy != 0)), g);
+    free(p);
+    hk_mesh_free(m);
+    return bound;
+}
+
+static void test_irregular_bound(void)
+{
+    const double g = 9.81, j01 = 2.404825557695773;
+    const double box[][3] = {{2, 1, 0.5}, {1, 1, 3}, {10, 1, 0.2}, {310, 47, 19}};
+    for (int b = 0; b < 4; b++) {
+        double L = box[b][0], B = box[b][1], T = box[b][2];
+        double kappa = M_PI * sqrt(1 / (L * L) + 1 / (B * B));
+        double w_irr = sqrt(g * kappa / tanh(kappa * T));
+        double bound = box_bound(L, B, T, g);
+        printf("box %g x %g x %g: first irregular frequency %.4f rad/s, bound %.4f (%.3f of it)\n",
+               L, B, T, w_irr, bound, bound / w_irr);
+        CHECK(bound > 0 && bound < w_irr);
+        CHECK_NEAR(bound, sqrt(g * j01 * sqrt(M_PI / (L * B))), 1e-9 * bound);
+        if (b == 1)
+            CHECK(bound > 0.97 * w_irr);
+    }
 }
 
 /* ---- the deep-water table ------------------------------------------------------ */
@@ -200,5 +240,6 @@ int main(void)
     test_deep_table();
     test_table_hemisphere();
     test_box_irregular();
+    test_irregular_bound();
     return check_summary("test_bem_verify");
 }
