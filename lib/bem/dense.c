@@ -47,6 +47,24 @@ static int converged(const double complex *x, const double complex *d, size_t n,
     return 1;
 }
 
+/* a rounded to single precision, and its 1-norm (the largest column sum
+ * of |a_ij|) from the same pass over the memory */
+static double to_single_norm1(const double complex *a, size_t n, size_t lda, float complex *out)
+{
+    double norm = 0;
+    for (size_t c = 0; c < n; c++) {
+        double sum = 0;
+        for (size_t i = 0; i < n; i++) {
+            double complex v = a[i + c * lda];
+            double re = creal(v), im = cimag(v);
+            sum += sqrt(re * re + im * im);
+            out[i + c * n] = (float complex)v;
+        }
+        norm = sum > norm || sum != sum ? sum : norm;
+    }
+    return norm;
+}
+
 static void to_single(const double complex *a, size_t n, size_t ncol, size_t lda,
                       float complex *out)
 {
@@ -169,9 +187,8 @@ int bem_dense_lu(size_t n, size_t ncol, double complex *a, size_t lda, double co
     if (rc)
         return rc;
     work w = *ws;
-    double norm1 = bem_norm1(n, a, lda);
     int ok = 0;
-    to_single(a, n, n, lda, w.af);
+    double norm1 = to_single_norm1(a, n, lda, w.af);
     if (LAPACKE_cgetrf(LAPACK_COL_MAJOR, (lapack_int)n, (lapack_int)n, w.af, (lapack_int)n,
                        w.ipiv) == 0) {
         float rc1 = 0;

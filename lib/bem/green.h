@@ -54,6 +54,12 @@ void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double x
 void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
                            double complex *gw, double complex gx[3], double complex gxi[3]);
 
+/* G itself, Gw + 1/r + 1/r_b, with its gradients in both points: for
+ * points far apart, where nothing is integrated analytically, John's
+ * series without the subtractions. */
+void bem_green_finite_whole_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                                 double complex *g, double complex gx[3], double complex gxi[3]);
+
 /* 1/r_1 and its gradient with respect to x: the free-surface image. */
 double bem_green_surface_image(const double x[3], const double xi[3], double grad[3]);
 

@@ -758,8 +758,10 @@ static void set_nan(double complex *gw, double complex grad[3])
             grad[i] = complex_of(NAN, NAN);
 }
 
-/* Gw and its gradients in x (gx) and in xi (gxi, may be NULL). */
-static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi[3],
+/* Gw (whole = 0) or G itself (whole = 1: Gw + 1/r + 1/r_b, what John's
+ * series gives without subtractions) and its gradients in x (gx) and in
+ * xi (gxi, may be NULL). */
+static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi[3], int whole,
                      double complex *gw, double complex gx[3], double complex gxi[3])
 {
     const double h = ctx->h, k0 = ctx->k0;
@@ -774,7 +776,7 @@ static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi
     z = fmin(fmax(z, -h), 0.0);
     zeta = fmin(fmax(zeta, -h), 0.0);
     double dx = x[0] - xi[0], dy = x[1] - xi[1];
-    double R = hypot(dx, dy);
+    double R = sqrt(dx * dx + dy * dy); /* finite points within the fluid: no overflow */
     double s1 = z + zeta + 2.0 * h, s2 = z - zeta, as2 = fabs(s2), sg2 = s2 < 0 ? -1.0 : 1.0;
 
     /* propagating mode: P = pi cosh k0(z+h) cosh k0(zeta+h) / N0 */
@@ -808,16 +810,30 @@ static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi
         re_a = w[2];
         re_b = w[3];
         re_pz = re_pzeta = 0;
+        if (whole) {
+            double r = sqrt(R * R + s2 * s2), rb = sqrt(R * R + s1 * s1);
+            double r3 = 1.0 / (r * r * r), rb3 = 1.0 / (rb * rb * rb);
+            re += 1.0 / r + 1.0 / rb;
+            re_r -= R * (r3 + rb3);
+            re_a -= s1 * rb3;
+            re_b -= s2 * r3;
+        }
     } else {
         double Y0 = bes[2], Y1 = bes[3];
         double e[4];
         far_evanescent(ctx, R, s1, as2, sg2, e);
-        double r = sqrt(R * R + s2 * s2), rb = sqrt(R * R + s1 * s1);
-        double r3 = 1.0 / (r * r * r), rb3 = 1.0 / (rb * rb * rb);
-        re = -P * Y0 + e[0] - 1.0 / r - 1.0 / rb;
-        re_r = P * k0 * Y1 + e[1] + R * (r3 + rb3);
-        re_a = e[2] + s1 * rb3;
-        re_b = e[3] + s2 * r3;
+        re = -P * Y0 + e[0];
+        re_r = P * k0 * Y1 + e[1];
+        re_a = e[2];
+        re_b = e[3];
+        if (!whole) {
+            double r = sqrt(R * R + s2 * s2), rb = sqrt(R * R + s1 * s1);
+            double r3 = 1.0 / (r * r * r), rb3 = 1.0 / (rb * rb * rb);
+            re -= 1.0 / r + 1.0 / rb;
+            re_r += R * (r3 + rb3);
+            re_a += s1 * rb3;
+            re_b += s2 * r3;
+        }
         re_pz = -P * Pz * Y0;
         re_pzeta = -P * Pzeta * Y0;
     }
@@ -844,7 +860,7 @@ void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double x
         set_nan(gw, grad);
         return;
     }
-    evaluate(ctx, x, xi, gw, grad ? grad : g, NULL);
+    evaluate(ctx, x, xi, 0, gw, grad ? grad : g, NULL);
 }
 
 void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
@@ -855,5 +871,16 @@ void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const dou
         set_nan(gw, gxi);
         return;
     }
-    evaluate(ctx, x, xi, gw, gx, gxi);
+    evaluate(ctx, x, xi, 0, gw, gx, gxi);
+}
+
+void bem_green_finite_whole_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                                 double complex *g, double complex gx[3], double complex gxi[3])
+{
+    if (!ctx || !x || !xi) {
+        set_nan(g, gx);
+        set_nan(g, gxi);
+        return;
+    }
+    evaluate(ctx, x, xi, 1, g, gx, gxi);
 }

@@ -424,6 +424,66 @@ static void wave_entries(const solver *s, size_t i, size_t j, int k, double nu, 
     out[3] = -dip;
 }
 
+/* Far apart (beyond QUAD_POINTS radii of both panels, and so of the
+ * images too: they are farther), everything of an entry is taken at the
+ * centroids, and the Rankine parts that the cache holds and the wave part
+ * subtracts cancel: such entries come from G itself, with nothing cached. */
+static int whole_at_centroids(const solver *s, size_t i, size_t j, int k, int both)
+{
+    if (i == j)
+        return 0;
+    const bem_panel *pj = s->p + j;
+    const double *ci = i < s->n ? s->p[i].c : s->lid[i - s->n];
+    double rad = both ? fmax(s->p[i].radius, pj->radius) : pj->radius;
+    double dx = s->img_fx[k] * ci[0] - pj->c[0], dy = s->img_fy[k] * ci[1] - pj->c[1],
+           dz = ci[2] - pj->c[2];
+    return dx * dx + dy * dy + dz * dz >= QUAD_POINTS * QUAD_POINTS * rad * rad;
+}
+
+/* G at (x; xi) with its gradients in both points: in finite depth John's
+ * series as it is, in deep water the tabulated G_w plus 1/r. */
+static void green_whole(const solver *s, double nu, const double x[3], const double xi[3],
+                        double complex *val, double complex gx[3], double complex gxi[3])
+{
+#ifdef BEM_HAVE_FINITE
+    if (s->finite_green) {
+        bem_green_finite_whole_pair(s->fd, x, xi, val, gx, gxi);
+        return;
+    }
+#endif
+    bem_green_deep_tabulated(s->deep_tab, nu, x, xi, val, gx);
+    double d[3] = {x[0] - xi[0], x[1] - xi[1], x[2] - xi[2]};
+    double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], r = sqrt(r2), r3 = r * r2;
+    *val += 1.0 / r;
+    /* G_w of R and z + zeta: its xi-gradient mirrors the horizontal part */
+    gxi[0] = -gx[0] + d[0] / r3;
+    gxi[1] = -gx[1] + d[1] / r3;
+    gxi[2] = gx[2] + d[2] / r3;
+    for (int c = 0; c < 3; c++)
+        gx[c] -= d[c] / r3;
+}
+
+/* The entries of whole_at_centroids, {S, -dip} of (i, j) and with both of
+ * (j, i). */
+static void whole_entries(const solver *s, size_t i, size_t j, int k, double nu, int both,
+                          double complex out[4])
+{
+    const bem_panel *pj = s->p + j;
+    double fx = s->img_fx[k], fy = s->img_fy[k];
+    const double *ci = i < s->n ? s->p[i].c : s->lid[i - s->n];
+    double x[3] = {fx * ci[0], fy * ci[1], ci[2]};
+    double complex v, gx[3], gxi[3];
+    green_whole(s, nu, x, pj->c, &v, gx, gxi);
+    out[0] = pj->area * v;
+    out[1] = -pj->area * (pj->n[0] * gxi[0] + pj->n[1] * gxi[1] + pj->n[2] * gxi[2]);
+    if (!both)
+        return;
+    const bem_panel *pi = s->p + i;
+    double ni[3] = {fx * pi->n[0], fy * pi->n[1], pi->n[2]};
+    out[2] = pi->area * v;
+    out[3] = -pi->area * (ni[0] * gx[0] + ni[1] * gx[1] + ni[2] * gx[2]);
+}
+
 /* Tiles of TILE x TILE entries: a thread writes whole tiles, so that no two
  * share a cache line but at a tile's edge, and the mirrored entries (j, i)
  * of a tile go to nearby memory. */
@@ -448,9 +508,13 @@ static void direct_tile(solver *s, double nu, size_t i0, size_t i1, size_t j0, s
             double rs[2][MAX_CLS] = {{0}}, rd[2][MAX_CLS] = {{0}};
             for (int k = 0; k < s->nimg; k++) {
                 double complex e[4] = {0, 0, 0, 0};
-                wave_entries(s, i, j, k, nu, both, e);
                 double r[2] = {0, 0}, q[2] = {0, 0};
-                if (build) {
+                int whole = whole_at_centroids(s, i, j, k, both);
+                if (whole)
+                    whole_entries(s, i, j, k, nu, both, e);
+                else
+                    wave_entries(s, i, j, k, nu, both, e);
+                if (build && !whole) {
                     double fx = s->img_fx[k], fy = s->img_fy[k];
                     double x[3] = {fx * ci[0], fy * ci[1], ci[2]};
                     rankine_entry(s, s->p + j, x, k == 0 && i == j, r);

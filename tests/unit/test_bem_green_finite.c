@@ -606,6 +606,32 @@ static void check_pair(void)
     printf("pair evaluation against the single and the swapped call: max rel. difference %.2e\n",
            worst);
     CHECK(worst < 1e-9);
+    /* G itself = Gw + 1/r + 1/r_b, gradients included, near and far */
+    double wworst = 0;
+    for (int n = 0; n < NNUH; n++) {
+        const bem_green_fd *c = ctx_of[n];
+        for (int i = 0; c && i < 6; i++) {
+            const double R = (0.3 + 1.7 * i) * H;
+            double x[3] = {R, 0.5, -0.2 * H}, xi[3] = {0, 0.5, -0.7 * H};
+            double complex v, gx[3], gxi[3], w, wx[3], wxi[3];
+            bem_green_finite_pair(c, x, xi, &v, gx, gxi);
+            bem_green_finite_whole_pair(c, x, xi, &w, wx, wxi);
+            double s2 = x[2] - xi[2], s1 = x[2] + xi[2] + 2 * H;
+            double r = sqrt(R * R + s2 * s2), rb = sqrt(R * R + s1 * s1);
+            double scale = cabs(w) + 1.0 / r;
+            wworst = fmax(wworst, cabs(w - (v + 1 / r + 1 / rb)) / scale);
+            double dr[3] = {R / (r * r * r), 0, s2 / (r * r * r)}, db[3] = {R / (rb * rb * rb), 0, s1 / (rb * rb * rb)};
+            for (int k = 0; k < 3; k++) {
+                double gs = cabs(wx[0]) + cabs(wx[2]) + 1 / (r * r);
+                wworst = fmax(wworst, cabs(wx[k] - (gx[k] - dr[k] - db[k])) / gs);
+                double sx = k == 0 ? -1 : 1; /* d/dxi of 1/r: the horizontal part mirrored, s2 flips */
+                double dxr = k == 2 ? -dr[2] : sx * dr[k], dxb = sx * db[k];
+                wworst = fmax(wworst, cabs(wxi[k] - (gxi[k] - dxr - dxb)) / gs);
+            }
+        }
+    }
+    printf("whole G against Gw + 1/r + 1/r_b: max rel. difference %.2e\n", wworst);
+    CHECK(wworst < 1e-12);
     double out[3] = {1, 2, 0.5}, xi[3] = {0, 0, -1};
     double complex v, gx[3], gxi[3];
     if (ctx_of[0]) {
