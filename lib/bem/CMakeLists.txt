@@ -6,7 +6,7 @@ pkg_check_modules(BEM_CBLAS REQUIRED IMPORTED_TARGET blas)
 find_package(OpenMP COMPONENTS C)
 
 set(HK_BEM_SOURCES panel.c green_deep.c lid.c solve.c records.c limits.c drift.c
-    condition.c dense.c)
+    condition.c dense.c assemble.c)
 # The finite-depth Green function comes in its own file; until it is there
 # the solver refuses a finite depth.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/green_finite.c)
