@@ -183,6 +183,7 @@ static int refine_lu(size_t n, size_t ncol, const double complex *a, size_t lda,
 int bem_dense_lu(size_t n, size_t ncol, double complex *a, size_t lda, double complex *b,
                  size_t ldb, bem_dense_work *ws, double *rcond, int *refined, hk_error *err)
 {
+    *rcond = 0;
     int rc = work_fits(ws, n, n, ncol, err);
     if (rc)
         return rc;
@@ -307,6 +308,9 @@ int bem_dense_lsq(size_t m, size_t n, size_t ncol, double complex *a, size_t lda
                   double complex *b, size_t ldb, bem_dense_work *ws, double *rcond, int *refined,
                   hk_error *err)
 {
+    if (m == n) /* no extra rows: a square system */
+        return bem_dense_lu(n, ncol, a, lda, b, ldb, ws, rcond, refined, err);
+    *rcond = 0;
     int rc = work_fits(ws, m, n, ncol, err);
     if (rc)
         return rc;

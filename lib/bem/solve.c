@@ -426,6 +426,9 @@ static int check_options(const bem_options *o, hk_error *err)
                        o->rho, o->g);
     if (!(o->depth > 0))
         return hk_fail(err, HK_EINVAL, "depth %g m: must be positive (or infinite)", o->depth);
+    if (o->lid < BEM_LID_OFF || o->lid > BEM_LID_FINE)
+        return hk_fail(err, HK_EINVAL, "lid %d: not one of BEM_LID_OFF, _AUTO, _ALWAYS, _FINE",
+                       o->lid);
 #ifndef BEM_HAVE_FINITE
     if (isfinite(o->depth))
         return hk_fail(err, HK_EINVAL, "finite depth (%g m) is not available in this build "

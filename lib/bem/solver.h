@@ -51,8 +51,9 @@ typedef struct solver {
     bem_green_deep_tab *deep_tab;             /* built at the first deep-water frequency */
     double complex *K[MAX_CLS], *S[MAX_CLS];  /* column-major m x n */
     /* the direct formulation's frequency-independent part of K and S
-     * (assemble_direct_wave), m x n, valid for rank_rows rows and the sea-bed
-     * image present when rank_finite */
+     * (assemble.c), m x n (half the memory of K and S): the panel rows once
+     * built (rank_body) with the sea-bed image as rank_finite says, the
+     * lid's rows for rank_nl points on the grid rank_grid */
     double *rank_S[MAX_CLS], *rank_D[MAX_CLS];
     int rank_body, rank_finite;               /* panel rows built; with the sea-bed image */
     size_t rank_nl;                           /* lid rows built, on the grid rank_grid */

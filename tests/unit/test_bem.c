@@ -411,7 +411,7 @@ static void test_lid(void)
     memcpy(o.reference, origin, sizeof o.reference);
     hk_error err;
     CHECK(bem_solve(m, &o, &plain, &err) == HK_OK);
-    o.lid = 1;
+    o.lid = BEM_LID_AUTO;
     CHECK(bem_solve(m, &o, &lid, &err) == HK_OK);
     if (plain && lid) {
         double rv = 1025 * 2.0 / 3 * M_PI;
@@ -473,7 +473,7 @@ static void test_lid_panels(void)
     hk_error err;
     CHECK(bem_solve(plain, &o, &a, &err) == HK_OK);
     CHECK(bem_solve(with, &o, &b, &err) == HK_OK);
-    o.lid = 1;
+    o.lid = BEM_LID_AUTO;
     CHECK(bem_solve(with, &o, &c, &err) == HK_OK);
     if (a && b && c) {
         CHECK(b->npanels == a->npanels && b->nlid_panels == (size_t)np && b->nlid == 0);
@@ -586,6 +586,9 @@ static void test_bad_input(void)
     o.reference[1] = 0.5; /* off the symmetry plane y = 0 */
     CHECK(bem_solve(m, &o, &r, &err) == HK_EINVAL && strstr(err.msg, "symmetry plane"));
     o.reference[1] = 0;
+    o.lid = 7; /* not a lid mode */
+    CHECK(bem_solve(m, &o, &r, &err) == HK_EINVAL && strstr(err.msg, "lid 7"));
+    o.lid = BEM_LID_OFF;
     m->p[4] = m->p[5]; /* a panel of zero area */
     m->p[6] = m->p[5];
     CHECK(bem_solve(m, &o, &r, &err) == HK_EINVAL && strstr(err.msg, "zero area"));
@@ -654,7 +657,9 @@ static void test_dense_one(size_t m, size_t n, int near)
                    : bem_dense_lu(n, ncol, a, m, b, m, w, &rcond, &refined, &err);
     CHECK(rc == HK_OK);
     /* a system bigger than the workspace is refused, not overrun */
-    CHECK(bem_dense_lu(n + 1, ncol, a, m, b, m, w, &rcond, &refined, &err) == HK_EINVAL);
+    double rc2 = -1;
+    int ref2 = -1;
+    CHECK(bem_dense_lu(n + 1, ncol, a, m, b, m, w, &rc2, &ref2, &err) == HK_EINVAL && rc2 == 0);
     bem_dense_work_free(w);
     /* the reference: LAPACK in double precision */
     lapack_int *ipiv = malloc(n * sizeof *ipiv);

@@ -34,7 +34,7 @@ static bem_results *solve(const hk_mesh *m, double depth, const double *omega, s
     o.heading = heading;
     o.nheading = nb;
     o.limits = 0;
-    o.lid = 1;
+    o.lid = BEM_LID_AUTO;
     o.drift = 1;
     hk_error err;
     bem_results *res = NULL;

@@ -118,7 +118,7 @@ static bem_results *solve(const hk_mesh *m, double depth, const double *omega, s
     o.omega = omega;
     o.nomega = nw;
     o.limits = limits;
-    o.lid = 0;
+    o.lid = BEM_LID_OFF;
     bem_results *r = NULL;
     hk_error err;
     int rc = layer ? bem_solve_layer(m, &o, &r, layer, flux, &err) : bem_solve(m, &o, &r, &err);

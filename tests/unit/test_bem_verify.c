@@ -68,7 +68,7 @@ static void test_box_irregular(void)
     if (rc)
         fprintf(stderr, "bem_solve: %s\n", err.msg);
     CHECK(rc == HK_OK);
-    o.lid = 1;
+    o.lid = BEM_LID_AUTO;
     rc = bem_solve(m, &o, &lid, &err);
     if (rc)
         fprintf(stderr, "bem_solve (lid): %s\n", err.msg);
@@ -208,7 +208,7 @@ static void test_table_hemisphere(void)
     o.heading = heading;
     o.nheading = 1;
     o.limits = 0;
-    o.lid = 1;
+    o.lid = BEM_LID_AUTO;
     memcpy(o.reference, origin, sizeof o.reference);
     bem_results *r = NULL;
     hk_error err;
