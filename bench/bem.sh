@@ -31,22 +31,8 @@ trap 'rm -rf "$tmp"' EXIT
 timer=/usr/bin/time
 [ -x "$timer" ] || { echo "bem.sh: needs /usr/bin/time (package time) for CPU times" >&2; exit 1; }
 
-quarter() { # NT NP > .pnl: a quarter hemisphere of radius 5 m
-    awk -v R=5 -v nt="$1" -v np="$2" 'BEGIN {
-        pi = atan2(0, -1); printf "%d %d 1 1\n", nt * np, 1 + nt * (np + 1)
-        printf "1 0 0 %.12g\n", -R; id = 1
-        for (i = 1; i <= nt; i++) for (j = 0; j <= np; j++) {
-            th = 0.5 * pi * i / nt; ph = 0.5 * pi * j / np
-            x = R * sin(th) * cos(ph); y = R * sin(th) * sin(ph); z = i == nt ? 0 : -R * cos(th)
-            if (j == 0) y = 0; if (j == np) x = 0
-            printf "%d %.12g %.12g %.12g\n", ++id, x, y, z }
-        k = 0
-        for (i = 0; i < nt; i++) for (j = 0; j < np; j++) {
-            k++
-            if (i == 0) printf "%d 3 1 %d %d\n", k, 3 + j, 2 + j
-            else { a = 2 + (i - 1) * (np + 1) + j; b = a + np + 1
-                   printf "%d 4 %d %d %d %d\n", k, a, a + 1, b + 1, b } } }'
-}
+# quarter_hemisphere_pnl R NT NP: the tests' quarter hemisphere
+. "$here/tests/tools/bem_lib.sh"
 
 # omega list of NW values in [lo, hi]
 omegas() { awk -v n="$nw" -v lo="$1" -v hi="$2" 'BEGIN { for (k = 0; k < n; k++)
@@ -76,7 +62,7 @@ run() {
 printf '%-24s %6s %5s %4s %3s %9s %7s %7s %7s\n' case panels lid sys thr assembly solve wall cpu
 printf '%-24s %6s %5s %4s %3s %9s %7s %7s %7s\n' "" stored pts "" "" "s/freq" "s/freq" "s/freq" "s/freq"
 for s in 8 16; do
-    quarter "$s" "$s" > "$tmp/q$s.pnl"
+    quarter_hemisphere_pnl 5 "$s" "$s" > "$tmp/q$s.pnl"
     "$build/tools/mesh2db" -q "$tmp/q$s.pnl" -o "$tmp/q$s.hdb"
     for t in 1 2; do run "hemisphere $((4 * s * s))" "$tmp/q$s.hdb" "$(omegas 0.8 2.0)" "$t" 180; done
 done

@@ -13,16 +13,12 @@
  * each class is an independent system over the stored panels.  Forces on
  * the body: F = -int p n dS, p = -i omega rho phi.
  */
-#define _DEFAULT_SOURCE /* madvise */
 #include <cblas.h>
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -534,22 +530,11 @@ static void free_solver(solver *s)
 #endif
 }
 
-/* The big matrices: on Linux in huge pages where the kernel offers them
- * (transparent_hugepage "madvise"): first touching some 100 MB in 4 kB
- * pages costs a second of system time per run.  free() releases them. */
+/* The big matrices in huge pages from 8 MiB (hk_alloc_big): first touching
+ * some 100 MB in 4 kB pages costs a second of system time per run. */
 static void *alloc_matrix(size_t bytes)
 {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    const size_t huge = (size_t)2 << 20;
-    if (bytes >= 4 * huge) {
-        void *p = NULL;
-        if (posix_memalign(&p, huge, bytes) != 0)
-            return NULL;
-        madvise(p, bytes, MADV_HUGEPAGE); /* advice only: its failure changes nothing */
-        return p;
-    }
-#endif
-    return malloc(bytes);
+    return hk_alloc_big(bytes, (size_t)8 << 20);
 }
 
 static int alloc_solver(solver *s, size_t n, hk_error *err)

@@ -70,6 +70,14 @@ int hk_fail_prefix(hk_error *err, int code, const char *fmt, ...)
 #endif
     ;
 
+/* Memory for big arrays (record payloads, time histories, solver
+ * matrices): below huge_from bytes plain malloc; from there on aligned to
+ * 2 MiB, rounded up to whole 2 MiB (at most 2 MiB more) and offered
+ * transparent huge pages (madvise, a hint only), since first touching
+ * hundreds of megabytes in 4 KiB pages costs a page fault each.  Freed with
+ * free(); NULL when out of memory.  Nothing is zeroed. */
+void *hk_alloc_big(size_t bytes, size_t huge_from);
+
 /* ---- format constants ---------------------------------------------------- */
 
 #define HDB_VERSION_MAJOR 1    /* readers refuse a larger major version */

@@ -119,12 +119,27 @@ uint64_t hdb_record_count(const hdb_record *rec)
     return n;
 }
 
-/* Payload memory.  Big payloads are aligned to 2 MiB and offered huge pages:
- * reading a gigabyte into 4 KiB pages costs a quarter of a million page
- * faults, which dominates the read time.  +1 keeps text NUL-terminated and
- * makes an empty payload a valid pointer. */
-#define HUGE_PAYLOAD ((size_t)2 << 20)
 #define HUGE_ALIGN ((size_t)2 << 20)
+
+void *hk_alloc_big(size_t bytes, size_t huge_from)
+{
+    if (bytes < huge_from)
+        return malloc(bytes ? bytes : 1);
+    size_t size = (bytes + HUGE_ALIGN - 1) / HUGE_ALIGN * HUGE_ALIGN;
+    void *p = NULL;
+    if (size < bytes || posix_memalign(&p, HUGE_ALIGN, size) != 0)
+        return NULL;
+#ifdef MADV_HUGEPAGE
+    madvise(p, size, MADV_HUGEPAGE);   /* a hint only */
+#endif
+    return p;
+}
+
+/* Payload memory.  Big payloads go to huge pages (hk_alloc_big): reading a
+ * gigabyte into 4 KiB pages costs a quarter of a million page faults, which
+ * dominates the read time.  +1 keeps text NUL-terminated and makes an empty
+ * payload a valid pointer. */
+#define HUGE_PAYLOAD ((size_t)2 << 20)
 
 /* Payloads of PREFAULT bytes or more have their whole pages made present
  * in one call before they are written (MADV_POPULATE_WRITE, Linux 5.14;
@@ -152,22 +167,11 @@ static void prefault(unsigned char *p, size_t n)
 
 static void *payload_alloc(size_t nbytes, int zero)
 {
-    unsigned char *p = NULL;
-    if (nbytes < HUGE_PAYLOAD) {
-        if (zero)
-            return calloc(1, nbytes + 1);
-        p = malloc(nbytes + 1);
-    } else {
-        /* whole huge pages: at most 2 MiB more, for a payload of 2 MiB or more */
-        size_t size = (nbytes + 1 + HUGE_ALIGN - 1) / HUGE_ALIGN * HUGE_ALIGN;
-        void *v = NULL;
-        if (size < nbytes || posix_memalign(&v, HUGE_ALIGN, size) != 0)
-            return NULL;
-        p = v;
-#ifdef MADV_HUGEPAGE
-        madvise(p, size, MADV_HUGEPAGE);   /* a hint only */
-#endif
-    }
+    if (nbytes < HUGE_PAYLOAD && zero)
+        return calloc(1, nbytes + 1);
+    if (nbytes + 1 < nbytes)
+        return NULL;
+    unsigned char *p = hk_alloc_big(nbytes + 1, HUGE_PAYLOAD + 1);
     if (!p)
         return NULL;
     prefault(p, nbytes + 1);

@@ -1,9 +1,6 @@
 /* The fixed-step RK4 integration of the equation of motion, with the
  * radiation memory as a trapezoid sum over the stored accelerations
  * (share/doc/moor.md, "Time stepping"). */
-#define _DEFAULT_SOURCE   /* madvise */
-#include <sys/mman.h>
-
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -355,28 +352,17 @@ static void rk4_step(stepper *s, size_t n, double x[6], double v[6], double mu[6
 
 /* ---- the run ---------------------------------------------------------------- */
 
-/* Time histories of HISTORY_HUGE bytes or more are aligned to 2 MiB, in
- * whole 2 MiB, and offered huge pages (as lib/hdb does for its payloads
- * of 2 MiB and more): the run writes every page of them once, and where
- * page faults are slow one per 4 KiB page costs as much as a good part
- * of the stepping (moor.md, "Speed").  At most 2 MiB more per history. */
+/* Time histories of HISTORY_HUGE bytes or more in huge pages
+ * (hk_alloc_big, as lib/hdb's payloads of 2 MiB and more): the run writes
+ * every page of them once, and where page faults are slow one per 4 KiB
+ * page costs as much as a good part of the stepping (moor.md, "Speed").
+ * At most 2 MiB more per history. */
 #define HISTORY_HUGE ((size_t)256 << 10)
-#define HISTORY_ALIGN ((size_t)2 << 20)
 
 /* A time history of n doubles (freed by free()), or NULL. */
 static double *history_alloc(size_t n)
 {
-    size_t bytes = n * sizeof(double);
-    if (bytes < HISTORY_HUGE)
-        return malloc(bytes ? bytes : 1);
-    size_t size = (bytes + HISTORY_ALIGN - 1) / HISTORY_ALIGN * HISTORY_ALIGN;
-    void *p = NULL;
-    if (posix_memalign(&p, HISTORY_ALIGN, size) != 0)
-        return NULL;
-#ifdef MADV_HUGEPAGE
-    madvise(p, size, MADV_HUGEPAGE);   /* a hint only */
-#endif
-    return p;
+    return hk_alloc_big(n * sizeof(double), HISTORY_HUGE);
 }
 
 static int result_alloc(moor_result *r, size_t nt, size_t nl, size_t nf, int forces,
