@@ -387,10 +387,10 @@ static void warn_conditioning(const hk_tool *tool, const bem_results *res, int l
                     lid == BEM_LID_OFF                                 ? " (an irregular frequency? drop --no-lid)"
                     : lid == BEM_LID_AUTO && res->omega[w] < res->lid_from ? " (try --lid always)"
                                                                        : "");
-    if (res->has_limits && !(res->rcond_zero >= limit))
+    if ((res->has_limits & BEM_LIMIT_ZERO) && !(res->rcond_zero >= limit))
         fprintf(stderr, "%s: warning: zero frequency: the system is ill-conditioned (rcond "
                 "%.2g)\n", tool->name, res->rcond_zero);
-    if (res->has_limits && !(res->rcond_inf >= limit))
+    if ((res->has_limits & BEM_LIMIT_INF) && !(res->rcond_inf >= limit))
         fprintf(stderr, "%s: warning: infinite frequency: the system is ill-conditioned "
                 "(rcond %.2g)\n", tool->name, res->rcond_inf);
 }
@@ -464,13 +464,46 @@ static int warn_depth(const hk_tool *tool, const hdb_set *set, double depth, con
     return HK_OK;
 }
 
+/* The largest relative difference of an identity check, the mode and
+ * frequency where it is, and the largest at frequencies whose waves are
+ * too short for the mesh (above omega_limit), kept apart so that they do
+ * not hide the others. */
+typedef struct check_max {
+    double value, omega, above;
+    int mode;
+} check_max;
+
+static void check_note(check_max *c, double diff, double omega, int mode, double limit)
+{
+    if (omega > limit) {
+        c->above = fmax(c->above, diff);
+    } else if (diff > c->value || diff != diff) {
+        c->value = diff;
+        c->omega = omega;
+        c->mode = mode;
+    }
+}
+
+static void check_print(const char *what, const check_max *c, double limit, int any_above)
+{
+    static const char *const mode_name[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    fprintf(stderr, "bem: %s: largest relative difference %.2g %%", what, 100 * c->value);
+    if (c->value > 0)
+        fprintf(stderr, " (%s, %.3g rad/s)", mode_name[c->mode], c->omega);
+    if (any_above)
+        fprintf(stderr, "; %.2g %% above %.3g rad/s", 100 * c->above, limit);
+    fputc('\n', stderr);
+}
+
 typedef struct summary {
     size_t np, nsys, nw, nb, nlid, nlid_panels, nlid_used, nlid_fewest, nsolved;
     double lid_from, irregular_bound;
     int isx, isy, dropped, rao;
     int drift;          /* 0 none, 1 fixed body, 2 free body */
     double drift_diff;  /* largest |near - far| in surge and sway against the largest */
-    double assembly, solve, haskind, energy, omega_limit, depth;
+    double assembly, solve, omega_limit, depth;
+    check_max haskind, energy;
+    int any_above;      /* frequencies above omega_limit */
     double layer_a33, flux3, rho; /* finite depth: the heave limit's logarithm */
 } summary;
 
@@ -538,16 +571,18 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         o.nomega = a->freq_option ? a->nomega : 20;
         o.heading = a->heading ? a->heading : default_heading;
         o.nheading = a->heading ? a->nheading : 5;
-        /* a list naming 0 or inf: those limits only (both are solved, the
-         * other is dropped below) */
-        o.limits = !a->no_limits;
+        /* a list naming 0 or inf: those limits only */
+        o.limits = a->no_limits ? 0
+                   : a->want_zero || a->want_inf
+                       ? (a->want_zero ? BEM_LIMIT_ZERO : 0) | (a->want_inf ? BEM_LIMIT_INF : 0)
+                       : BEM_LIMITS;
         o.threads = a->threads;
         o.formulation = a->source ? BEM_SOURCE : BEM_DIRECT;
         o.lid = a->no_lid || a->source ? BEM_LID_OFF : a->lid_mode ? a->lid_mode : BEM_LID_AUTO;
         o.drift = !a->no_drift;
         o.progress = hk_progress_enabled() ? progress : NULL;
         o.progress_ctx = (void *)tool;
-        if (isfinite(o.depth) && o.limits) {
+        if (isfinite(o.depth) && (o.limits & BEM_LIMIT_ZERO)) {
             double layer[36], flux[6];
             rc = bem_solve_layer(mesh, &o, &res, layer, flux, err);
             sum->layer_a33 = layer[14];
@@ -594,12 +629,6 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         for (size_t k = 0; k < sizeof stale / sizeof stale[0]; k++)
             hdb_set_remove(set, stale[k]);
         rc = bem_put_records(set, res, &o, rao, err);
-        if (!rc && (a->want_zero || a->want_inf)) {
-            if (!a->want_zero)
-                hdb_set_remove(set, "hydro/added_mass_zero");
-            if (!a->want_inf)
-                hdb_set_remove(set, "hydro/added_mass_inf");
-        }
     }
     if (!rc) {
         sum->np = res->npanels;
@@ -607,7 +636,8 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         sum->nlid_panels = res->nlid_panels;
         sum->nlid_used = res->nlid_used;
         sum->nlid_fewest = res->nlid_fewest;
-        sum->nsolved = res->nw + (res->has_limits ? 2 : 0);
+        sum->nsolved = res->nw + (size_t)((res->has_limits & BEM_LIMIT_ZERO) != 0) +
+                       (size_t)((res->has_limits & BEM_LIMIT_INF) != 0);
         sum->lid_from = res->lid_from;
         sum->irregular_bound = res->irregular_bound;
         sum->nsys = res->nsystems;
@@ -621,13 +651,16 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
          * (moments in units of the body size) */
         for (size_t q = 0; q < res->nb * res->nw; q++) {
             const double complex *x = res->excitation + 6 * q, *h = res->haskind + 6 * q;
-            double big = 0;
+            double big = 0, om = res->omega[q % res->nw];
             for (int m = 0; m < 6; m++)
                 big = fmax(big, cabs(x[m]) / (m < 3 ? 1.0 : res->size));
             for (int m = 0; m < 6; m++)
                 if (cabs(x[m]) / (m < 3 ? 1.0 : res->size) > 1e-3 * big)
-                    sum->haskind = fmax(sum->haskind, cabs(x[m] - h[m]) / cabs(x[m]));
+                    check_note(&sum->haskind, cabs(x[m] - h[m]) / cabs(x[m]), om, m,
+                               sum->omega_limit);
         }
+        for (size_t w = 0; w < res->nw; w++)
+            sum->any_above |= res->omega[w] > sum->omega_limit;
         /* damping against the energy radiated to infinity, for the modes
          * whose damping is not negligible */
         for (size_t w = 0; w < res->nw; w++) {
@@ -636,7 +669,8 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
             for (int m = 0; m < 6; m++) {
                 double wt = m < 3 ? 1.0 : res->size * res->size;
                 if (b[7 * m] > 1e-3 * big * wt)
-                    sum->energy = fmax(sum->energy, fabs(f[m] - b[7 * m]) / b[7 * m]);
+                    check_note(&sum->energy, fabs(f[m] - b[7 * m]) / b[7 * m], res->omega[w], m,
+                               sum->omega_limit);
             }
         }
         sum->depth = o.depth;
@@ -682,10 +716,10 @@ int main(int argc, char **argv)
                 sum.nsys == 1 ? "" : "s", sum.np, sum.nw, sum.nw == 1 ? "y" : "ies", sum.nb,
                 sum.nb == 1 ? "" : "s", depth);
         fprintf(stderr, "bem: assembly %.3g s, solve %.3g s in all\n", sum.assembly, sum.solve);
-        fprintf(stderr, "bem: exciting forces, Haskind against pressure: largest relative "
-                "difference %.2g %%\n", 100 * sum.haskind);
-        fprintf(stderr, "bem: damping against the radiated energy flux: largest relative "
-                "difference %.2g %%\n", 100 * sum.energy);
+        check_print("exciting forces, Haskind against pressure", &sum.haskind, sum.omega_limit,
+                    sum.any_above);
+        check_print("damping against the radiated energy flux", &sum.energy, sum.omega_limit,
+                    sum.any_above);
         if (sum.nlid_panels)
             fprintf(stderr, "bem: %zu panels in z = 0 are the interior waterplane, not hull%s\n",
                     sum.nlid_panels, sum.nlid ? ": their centroids are the lid points" : "");

@@ -213,15 +213,19 @@ static void influence(const solver *s, const bem_panel *p, const double x[3], in
  * gradients in x and in xi.  Gw(x; xi) = Gw(M x_j; x_i) for the mirror M
  * of image k, which makes one evaluation serve both entries (i, j) and
  * (j, i) of the direct formulation. */
-static void wave_pair(const solver *s, double nu, const double x[3], const double xi[3],
-                      double complex *val, double complex gx[3], double complex gxi[3])
+static void wave_pair(const solver *s, double nu, const double x[3], size_t ix,
+                      const double xi[3], size_t ixi, double complex *val, double complex gx[3],
+                      double complex gxi[3])
 {
     double g1[3];
     double v1 = bem_green_surface_image(x, xi, g1);
 #ifdef BEM_HAVE_FINITE
     if (s->finite_green) {
-        bem_green_finite_pair(s->fd, x, xi, val, gx, gxi);
+        bem_green_finite_pair_at(s->fd, x, s->fd_pt + ix, xi, s->fd_pt + ixi, val, gx, gxi);
     } else
+#else
+    (void)ix;
+    (void)ixi;
 #endif
     {
         bem_green_deep_tabulated(s->deep_tab, nu, x, xi, val, gx);
@@ -269,7 +273,7 @@ static void wave_entries(const solver *s, size_t i, size_t j, int k, double nu, 
         double rmax = fmax(pi->radius, pj->radius);
         if (dx * dx + dy * dy + dz * dz >= WAVE_POINTS * WAVE_POINTS * rmax * rmax) {
             double complex v, gx[3], gxi[3];
-            wave_pair(s, nu, xi_, pj->c, &v, gx, gxi);
+            wave_pair(s, nu, xi_, i, pj->c, j, &v, gx, gxi);
             double ni[3] = {fx * pi->n[0], fy * pi->n[1], pi->n[2]};
             out[0] = pj->area * v;
             out[1] = -pj->area * (pj->n[0] * gxi[0] + pj->n[1] * gxi[1] + pj->n[2] * gxi[2]);
@@ -305,16 +309,21 @@ static int whole_at_centroids(const solver *s, size_t i, size_t j, int k, int bo
     return dx * dx + dy * dy + dz * dz >= QUAD_POINTS * QUAD_POINTS * rad * rad;
 }
 
-/* G at (x; xi) with its gradients in both points: in finite depth John's
- * series as it is, in deep water the tabulated G_w plus 1/r. */
-static void green_whole(const solver *s, double nu, const double x[3], const double xi[3],
-                        double complex *val, double complex gx[3], double complex gxi[3])
+/* G at (x; xi), the points of rows ix and ixi (their depth factors), with
+ * its gradients in both points: in finite depth John's series as it is, in
+ * deep water the tabulated G_w plus 1/r. */
+static void green_whole(const solver *s, double nu, const double x[3], size_t ix,
+                        const double xi[3], size_t ixi, double complex *val, double complex gx[3],
+                        double complex gxi[3])
 {
 #ifdef BEM_HAVE_FINITE
     if (s->finite_green) {
-        bem_green_finite_whole_pair(s->fd, x, xi, val, gx, gxi);
+        bem_green_finite_whole_pair_at(s->fd, x, s->fd_pt + ix, xi, s->fd_pt + ixi, val, gx, gxi);
         return;
     }
+#else
+    (void)ix;
+    (void)ixi;
 #endif
     bem_green_deep_tabulated(s->deep_tab, nu, x, xi, val, gx);
     double d[3] = {x[0] - xi[0], x[1] - xi[1], x[2] - xi[2]};
@@ -338,7 +347,7 @@ static void whole_entries(const solver *s, size_t i, size_t j, int k, double nu,
     const double *ci = i < s->n ? s->p[i].c : s->lid[i - s->n];
     double x[3] = {fx * ci[0], fy * ci[1], ci[2]};
     double complex v, gx[3], gxi[3];
-    green_whole(s, nu, x, pj->c, &v, gx, gxi);
+    green_whole(s, nu, x, i, pj->c, j, &v, gx, gxi);
     out[0] = pj->area * v;
     out[1] = -pj->area * (pj->n[0] * gxi[0] + pj->n[1] * gxi[1] + pj->n[2] * gxi[2]);
     if (!both)
@@ -371,10 +380,12 @@ static void direct_tile(solver *s, double nu, size_t i0, size_t i1, size_t j0, s
             const double *ci = i < n ? s->p[i].c : s->lid[i - n], *cj = s->p[j].c;
             double complex kc[2][MAX_CLS] = {{0}}, sc[2][MAX_CLS] = {{0}};
             double rs[2][MAX_CLS] = {{0}}, rd[2][MAX_CLS] = {{0}};
+            int all_whole = 1; /* then the cache holds nothing for the entry */
             for (int k = 0; k < s->nimg; k++) {
                 double complex e[4] = {0, 0, 0, 0};
                 double r[2] = {0, 0}, q[2] = {0, 0};
                 int whole = whole_at_centroids(s, i, j, k, both);
+                all_whole &= whole;
                 if (whole)
                     whole_entries(s, i, j, k, nu, both, e);
                 else
@@ -400,21 +411,30 @@ static void direct_tile(solver *s, double nu, size_t i0, size_t i1, size_t j0, s
                     rd[1][c] += chi * q[1];
                 }
             }
+            size_t a = i + j * m, b = j + i * m;
             for (int c = 0; c < s->ncls; c++) {
-                size_t a = i + j * m, b = j + i * m;
-                if (build) {
-                    s->rank_S[c][a] = rs[0][c];
-                    s->rank_D[c][a] = rd[0][c] + (i == j ? 2.0 * M_PI : 0.0);
+                double complex ka = kc[0][c], sa = sc[0][c], kb = kc[1][c], sb = sc[1][c];
+                if (!all_whole) { /* else the cache holds nothing for the entry */
+                    if (build) {
+                        s->rank_S[c][a] = rs[0][c];
+                        s->rank_D[c][a] = rd[0][c] + (i == j ? 2.0 * M_PI : 0.0);
+                        if (both) {
+                            s->rank_S[c][b] = rs[1][c];
+                            s->rank_D[c][b] = rd[1][c];
+                        }
+                    }
+                    ka += s->rank_D[c][a];
+                    sa += s->rank_S[c][a];
                     if (both) {
-                        s->rank_S[c][b] = rs[1][c];
-                        s->rank_D[c][b] = rd[1][c];
+                        kb += s->rank_D[c][b];
+                        sb += s->rank_S[c][b];
                     }
                 }
-                s->K[c][a] = wl * (s->rank_D[c][a] + kc[0][c]);
-                s->S[c][a] = wl * (s->rank_S[c][a] + sc[0][c]);
+                s->K[c][a] = wl * ka;
+                s->S[c][a] = wl * sa;
                 if (both) {
-                    s->K[c][b] = s->rank_D[c][b] + kc[1][c];
-                    s->S[c][b] = s->rank_S[c][b] + sc[1][c];
+                    s->K[c][b] = kb;
+                    s->S[c][b] = sb;
                 }
             }
         }

@@ -51,6 +51,9 @@ typedef enum bem_formulation {
 enum { BEM_LID_OFF = 0, BEM_LID_AUTO = 1, BEM_LID_ALWAYS = 2, BEM_LID_FINE = 3 };
 #define BEM_LID_MARGIN 0.9
 
+/* bem_options.limits, bem_results.has_limits */
+enum { BEM_LIMIT_ZERO = 1, BEM_LIMIT_INF = 2, BEM_LIMITS = 3 };
+
 typedef struct bem_options {
     double rho, g;            /* kg/m^3, m/s^2 */
     double depth;             /* m; INFINITY for deep water */
@@ -59,7 +62,8 @@ typedef struct bem_options {
     const double *heading;    /* [nheading] deg, ascending (borrowed) */
     size_t nheading;
     double reference[3];      /* the point modes 4-6 and moments are about, m */
-    int limits;               /* 1: also A at omega = 0 and omega = infinity */
+    int limits;               /* also A at omega = 0 (BEM_LIMIT_ZERO), at omega =
+                                 infinity (BEM_LIMIT_INF), both (BEM_LIMITS) or 0 */
     int threads;              /* OpenMP threads; 0 leaves the default */
     bem_formulation formulation;
     int lid;                  /* irregular-frequency removal (direct formulation):
@@ -90,10 +94,10 @@ typedef struct bem_results {
     double complex *excitation;    /* [nb][nw][6] N/m, N m/m: pressure integral */
     double complex *haskind;       /* [nb][nw][6] the same by the Haskind relations */
     double *damping_far;           /* [nw][6] B_jj from the energy radiated to infinity
-                                      (Haskind forces over 72 headings): a check */
-    int has_limits;
-    double added_mass_zero[36];    /* omega -> 0 (when has_limits) */
-    double added_mass_inf[36];     /* omega -> infinity (when has_limits) */
+                                      (Haskind forces over all headings): a check */
+    int has_limits;                /* the limits solved: BEM_LIMIT_ZERO | BEM_LIMIT_INF */
+    double added_mass_zero[36];    /* omega -> 0 (when has_limits & BEM_LIMIT_ZERO) */
+    double added_mass_inf[36];     /* omega -> infinity (when has_limits & BEM_LIMIT_INF) */
     size_t npanels;                /* panels of the stored part */
     double size;                   /* largest distance of a panel centroid from the
                                       reference point (the whole body), m */

@@ -59,6 +59,16 @@ int bem_lid_points(const hk_mesh *mesh, double step, double (**pts)[3], size_t *
  * faces down. */
 double bem_irregular_bound(const bem_panel *p, size_t n, int nimg, double g);
 
+/* The largest horizontal distance from the origin of a point of the
+ * panels p[0..n) (centroid distance plus radius), m (drift.c). */
+double bem_plan_radius(const bem_panel *p, size_t n);
+
+/* Points of the trapezoidal rule over 0..2 pi for the far-field integrals
+ * of a body of plan radius r at wavenumber k: products of two functions of
+ * the angle whose harmonics reach about kr + 9 (kr)^{1/3}; a multiple of 8,
+ * at least 16 (drift.c). */
+size_t bem_far_angles(double k, double r);
+
 /* Splits mesh into the hull (panels not lying in z = 0: hull->p is new,
  * the caller's; hull->v is mesh->v, borrowed) and the panels lying in
  * z = 0 (a lid, as WAMIT's IRR = 1 meshes carry one), whose centroids go to
@@ -127,6 +137,12 @@ int bem_dense_lsq(size_t m, size_t n, size_t ncol, double complex *a, size_t lda
  * ncol right-hand sides; the caller's (bem_dense_work_free). */
 int bem_dense_work_new(size_t m, size_t n, size_t ncol, bem_dense_work **out, hk_error *err);
 void bem_dense_work_free(bem_dense_work *w);
+
+/* The BLAS's own thread count: n > 0 sets it, and the count before is
+ * returned; 0 is returned, and nothing done, when the BLAS is not OpenBLAS
+ * (the one whose count can be set, found by weak reference: dense.c).  Not
+ * while another thread is inside the BLAS. */
+int bem_blas_threads(int n);
 
 /* The mean drift records of res (drift.c), when bem_drift made them. */
 int bem_put_drift_records(hdb_set *set, const bem_results *res, hk_error *err);

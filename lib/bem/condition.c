@@ -67,13 +67,14 @@ int bem_put_rcond_record(hdb_set *set, const bem_results *res, hk_error *err)
                              err);
     if (!rc)
         rc = hdb_record_set_attr(rec, "source", "bem", err);
-    if (!rc && res->has_limits) {
-        char buf[64];
+    char buf[64];
+    if (!rc && (res->has_limits & BEM_LIMIT_ZERO)) {
         snprintf(buf, sizeof buf, "%.6g", res->rcond_zero);
         rc = hdb_record_set_attr(rec, "rcond_zero", buf, err);
+    }
+    if (!rc && (res->has_limits & BEM_LIMIT_INF)) {
         snprintf(buf, sizeof buf, "%.6g", res->rcond_inf);
-        if (!rc)
-            rc = hdb_record_set_attr(rec, "rcond_inf", buf, err);
+        rc = hdb_record_set_attr(rec, "rcond_inf", buf, err);
     }
     if (rc) {
         hdb_record_free(rec);

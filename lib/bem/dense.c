@@ -26,6 +26,20 @@
 
 #include "bem_internal.h"
 
+/* OpenBLAS's thread count, by weak reference: NULL with another BLAS */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+extern int openblas_get_num_threads(void) __attribute__((weak));
+
+int bem_blas_threads(int n)
+{
+    if (!openblas_set_num_threads || !openblas_get_num_threads)
+        return 0;
+    int old = openblas_get_num_threads();
+    if (n > 0)
+        openblas_set_num_threads(n);
+    return old;
+}
+
 #define REFINE_TOL 1e-11
 enum { REFINE_STEPS = 12 };
 
@@ -281,14 +295,49 @@ static int lsq_apply(const lsq_factors *f, size_t ncol, float complex *v)
     return 0;
 }
 
-/* x from the semi-normal equations and their refinement; 1 when it converged */
+/* The least-squares solution of the factored system in single precision:
+ * v (m x ncol, leading dimension m) becomes c = P v, and with y = U x,
+ * z = L1 y the problem is min |z - c1|^2 + |C z - c2|^2, so
+ * z = (I + C^H C)^-1 (c1 + C^H c2) (Woodbury as in lsq_apply) and
+ * x = U^-1 L1^-1 z, left in v's first n rows.  Its error is about
+ * kappa eps_single, plus kappa^2 eps_single |r| / |A| |x| for a residual r
+ * that is not small: the start of the refinement, no better. */
+static int lsq_direct(const lsq_factors *f, const lapack_int *ipiv, size_t ncol, float complex *v)
+{
+    lapack_int m = (lapack_int)f->m, n = (lapack_int)f->n, nl = (lapack_int)f->nl;
+    lapack_int nc = (lapack_int)ncol;
+    const float complex one = 1, zero = 0, minus = -1;
+    const float complex *C = f->lu + f->n;
+    if (LAPACKE_claswp_work(LAPACK_COL_MAJOR, nc, v, m, 1, n, ipiv, 1))
+        return -1;
+    cblas_cgemm(CblasColMajor, CblasConjTrans, CblasNoTrans, n, nc, nl, &one, C, m, v + f->n, m,
+                &one, v, m);
+    cblas_cgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, nl, nc, n, &one, C, m, v, m, &zero,
+                f->t, nl);
+    if (LAPACKE_cpotrs_work(LAPACK_COL_MAJOR, 'L', nl, nc, f->gram, nl, f->t, nl))
+        return -1;
+    cblas_cgemm(CblasColMajor, CblasConjTrans, CblasNoTrans, n, nc, nl, &minus, C, m, f->t, nl,
+                &one, v, m);
+    if (LAPACKE_ctrtrs_work(LAPACK_COL_MAJOR, 'L', 'N', 'U', n, nc, f->lu, m, v, m) ||
+        LAPACKE_ctrtrs_work(LAPACK_COL_MAJOR, 'U', 'N', 'N', n, nc, f->lu, m, v, m))
+        return -1;
+    return 0;
+}
+
+/* x from lsq_direct, refined by the corrected semi-normal equations; 1
+ * when it converged */
 static int refine_lsq(const lsq_factors *f, size_t ncol, const double complex *a, size_t lda,
                       const double complex *b, size_t ldb, work *w)
 {
     size_t m = f->m, n = f->n;
     const double complex one = 1, zero = 0;
-    memset(w->x, 0, n * ncol * sizeof *w->x);
-    for (int step = 0; step <= REFINE_STEPS; step++) {
+    to_single(b, m, ncol, ldb, w->rf);
+    if (lsq_direct(f, w->ipiv, ncol, w->rf))
+        return 0;
+    for (size_t c = 0; c < ncol; c++)
+        for (size_t i = 0; i < n; i++)
+            w->x[i + c * n] = (double complex)w->rf[i + c * m];
+    for (int step = 0; step < REFINE_STEPS; step++) {
         residual(m, n, ncol, a, lda, b, ldb, w->x, w->r);
         cblas_zgemm(CblasColMajor, CblasConjTrans, CblasNoTrans, (int)n, (int)ncol, (int)m, &one,
                     a, (int)lda, w->r, (int)m, &zero, w->g, (int)n);
@@ -298,7 +347,7 @@ static int refine_lsq(const lsq_factors *f, size_t ncol, const double complex *a
         for (size_t i = 0; i < n * ncol; i++)
             w->g[i] = (double complex)w->rf[i];
         add_single(w->x, w->rf, n * ncol);
-        if (step > 0 && converged(w->x, w->g, n, ncol))
+        if (converged(w->x, w->g, n, ncol))
             return 1;
     }
     return 0;

@@ -23,14 +23,37 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "bem_internal.h"
 #include "green.h"
 
-/* angles of the trapezoidal rule for the far-field integrals over 0..2 pi */
-#ifndef DRIFT_ANGLES
-#define DRIFT_ANGLES 360
-#endif
+double bem_plan_radius(const bem_panel *p, size_t n)
+{
+    double r = 0;
+    for (size_t i = 0; i < n; i++)
+        r = fmax(r, hypot(p[i].c[0], p[i].c[1]) + p[i].radius);
+    return r;
+}
+
+/* A function of theta that sums plane waves e^{ik x.e_theta} from points
+ * within r of the origin has Fourier harmonics J_m(kr), negligible (below
+ * about 1e-12 of the largest) for m > kr + 9 (kr)^{1/3} (the Airy
+ * transition of J_m); a product of two such functions twice that.  The
+ * trapezoidal rule with N points integrates every harmonic below N exactly. */
+size_t bem_far_angles(double k, double r)
+{
+    double kr = k * r;
+    if (!(kr >= 0) || !isfinite(kr))
+        kr = 0;
+    double n = 2.0 * (kr + 9.0 * cbrt(kr)) + 16.0;
+    if (n > 1e5) /* no body and frequency of this solver gets near */
+        n = 1e5;
+    return 8 * (size_t)ceil(n / 8.0);
+}
+
 /* neighbours of a panel: centroids within this times the sum of the radii */
 #ifndef NEIGHBOUR_REACH
 #define NEIGHBOUR_REACH 1.05
@@ -49,6 +72,7 @@ typedef struct drift_body {
     double (*nb_w)[3];         /* tangential gradient = sum w (phi_j - phi_i - dn_i (n_i . d)) */
     wl_segment *wl;
     size_t nwl;
+    double plan_radius;        /* bem_plan_radius of the whole body, m */
 } drift_body;
 
 static void body_free(drift_body *b)
@@ -292,6 +316,8 @@ static int body_new(const hk_mesh *mesh, const bem_options *opt, drift_body *b, 
     b->n = whole.np;
     rc = bem_panels_from_mesh(&whole, opt->reference, &b->p, err);
     if (!rc)
+        b->plan_radius = bem_plan_radius(b->p, b->n);
+    if (!rc)
         rc = neighbours(b, err);
     if (!rc)
         rc = waterline(b, &whole, err);
@@ -353,9 +379,11 @@ typedef struct state {
     const drift_body *b;
     const double complex *pot; /* [6 + nb][n]: radiation modes, then scattered waves */
     const double complex *dnsc; /* [nb][n]: their normal derivative, -dphi_I/dn */
+    const double *Z, *dZ;       /* [n]: the wave's depth profile Z and Z'/k at the centroids */
     size_t nb;
     wave w;
     double rho;
+    int threads;                /* OpenMP threads; 0 the default */
 } state;
 
 /* Disturbance potential, its normal derivative and the incident wave at
@@ -506,8 +534,7 @@ static void kochin(const state *s, double th, double complex *K, double complex 
     memset(dK, 0, ncol * sizeof *dK);
     for (size_t i = 0; i < n; i++) {
         const bem_panel *p = b->p + i;
-        double Z, dZ;
-        profile(&s->w, p->c[2], &Z, &dZ);
+        double Z = s->Z[i], dZ = s->dZ[i];
         double ph = k * (p->c[0] * ct + p->c[1] * st), dph = k * (-p->c[0] * st + p->c[1] * ct);
         double complex e = cexp(I * ph) * p->area;
         double complex psi = Z * e, dpsi = I * dph * psi;
@@ -530,7 +557,7 @@ static void kochin(const state *s, double th, double complex *K, double complex 
 static int far_field(const state *s, const double *heading, const double complex *xi_all,
                      size_t nw, size_t iw, double *out, hk_error *err)
 {
-    size_t ncol = 6 + s->nb, nt = DRIFT_ANGLES;
+    size_t ncol = 6 + s->nb, nt = bem_far_angles(s->w.k, s->b->plan_radius);
     double complex *K = malloc((nt + s->nb) * ncol * sizeof *K);
     double complex *dK = malloc((nt + s->nb) * ncol * sizeof *dK);
     if (!K || !dK) {
@@ -538,9 +565,16 @@ static int far_field(const state *s, const double *heading, const double complex
         free(dK);
         return hk_fail(err, HK_ENOMEM, "drift: out of memory for the Kochin functions");
     }
-    for (size_t q = 0; q < nt + s->nb; q++)
+    long long nq = (long long)(nt + s->nb);
+#ifdef _OPENMP
+    int nthr = s->threads > 0 ? s->threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(nthr) schedule(static)
+#endif
+    for (long long qq = 0; qq < nq; qq++) {
+        size_t q = (size_t)qq;
         kochin(s, q < nt ? 2.0 * M_PI * (double)q / (double)nt : heading[q - nt] * M_PI / 180.0,
                K + q * ncol, dK + q * ncol);
+    }
     double Ic, t, om = s->w.omega, k = s->w.k;
     depth_factors(&s->w, &Ic, &t);
     double complex CA = -om / (4.0 * s->w.g * Ic) * sqrt(2.0 / M_PI) * cexp(I * M_PI / 4);
@@ -610,11 +644,12 @@ int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
     res->drift_momentum = calloc(nb * nw * 6 + 1, sizeof(double));
     double complex *phid = malloc(n * sizeof *phid), *dnd = malloc(n * sizeof *dnd);
     double complex *dnsc = malloc(nb * n * sizeof *dnsc + 1);
-    if (!res->drift_pressure || !res->drift_momentum || !phid || !dnd || !dnsc)
+    double *Z = malloc(2 * n * sizeof *Z);
+    if (!res->drift_pressure || !res->drift_momentum || !phid || !dnd || !dnsc || !Z)
         rc = hk_fail(err, HK_ENOMEM, "drift: out of memory");
     for (size_t iw = 0; !rc && iw < nw; iw++) {
         state s = {.b = &b, .pot = res->potentials + iw * ncol * n, .dnsc = dnsc, .nb = nb,
-                   .rho = opt->rho};
+                   .Z = Z, .dZ = Z ? Z + n : NULL, .rho = opt->rho, .threads = opt->threads};
         s.w.omega = res->omega[iw];
         s.w.g = opt->g;
         s.w.h = opt->depth;
@@ -624,6 +659,8 @@ int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
 #else
         s.w.k = s.w.omega * s.w.omega / opt->g;
 #endif
+        for (size_t i = 0; i < n; i++)
+            profile(&s.w, b.p[i].c[2], Z + i, Z + n + i);
         for (size_t hb = 0; hb < nb; hb++)
             for (size_t i = 0; i < n; i++) {
                 double complex gi[3];
@@ -652,6 +689,7 @@ int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
     free(phid);
     free(dnd);
     free(dnsc);
+    free(Z);
     body_free(&b);
     if (rc) {
         free(res->drift_pressure);

@@ -60,6 +60,30 @@ void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const dou
 void bem_green_finite_whole_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
                                  double complex *g, double complex gx[3], double complex gxi[3]);
 
+/* What G needs of one point's depth z at the context's frequency: the
+ * propagating mode's cosh and the evanescent modes' cos and sin of
+ * k_m (z + h).  A caller that evaluates many pairs among the same points
+ * computes it once per point (bem_green_fd_point) and hands it to the _at
+ * forms below, which then give the same numbers as the forms without,
+ * bit for bit.  Plain data, no allocation. */
+enum { BEM_FD_POINT_MODES = 12 };
+typedef struct bem_fd_point {
+    double a, az;                        /* 2 e^{-k0 h} cosh k0(z+h), (da/dz) / a */
+    int nm;                              /* modes filled */
+    double cs[BEM_FD_POINT_MODES][2];    /* cos, sin of k_m (z + h) */
+} bem_fd_point;
+void bem_green_fd_point(const bem_green_fd *ctx, double z, bem_fd_point *out);
+
+/* bem_green_finite_pair and _whole_pair with px, pxi from
+ * bem_green_fd_point at x[2] and xi[2] of the same context. */
+void bem_green_finite_pair_at(const bem_green_fd *ctx, const double x[3], const bem_fd_point *px,
+                              const double xi[3], const bem_fd_point *pxi, double complex *gw,
+                              double complex gx[3], double complex gxi[3]);
+void bem_green_finite_whole_pair_at(const bem_green_fd *ctx, const double x[3],
+                                    const bem_fd_point *px, const double xi[3],
+                                    const bem_fd_point *pxi, double complex *g,
+                                    double complex gx[3], double complex gxi[3]);
+
 /* 1/r_1 and its gradient with respect to x: the free-surface image. */
 double bem_green_surface_image(const double x[3], const double xi[3], double grad[3]);
 

@@ -23,13 +23,16 @@
  *     symmetrically, on grids graded towards the free-surface corner.  The
  *     |s2| term (d >= h) is smooth and comes from a table of W itself.
  *   R >= h (far): John's eigenfunction series.  The propagating mode is
- *     evaluated per call; the evanescent modes (sum of K0(k_m R) cos(k_m s))
- *     are tabulated in (R, s) up to the distance where they fall below
- *     1e-10 / h, and dropped beyond.
+ *     evaluated per call; each evanescent mode c_m K0(k_m R) cos k_m(z+h)
+ *     cos k_m(zeta+h) from a table of c_m K0(k_m R) and its R-derivative
+ *     (all modes on one R grid, one stencil for all) and the cosines and
+ *     sines of the two points (bem_fd_point: computed once per point and
+ *     frequency by a caller that evaluates many pairs), up to the distance
+ *     where the first mode falls below 1e-10 / h, and dropped beyond.
  *
- * Tables are interpolated with 6x6-point Lagrange stencils; each table holds
- * the value and its two derivatives, so gradients are interpolated, not
- * differentiated.
+ * The near tables are interpolated with 6x6-point Lagrange stencils, the far
+ * one with 6 points; each holds the value and its derivatives, so gradients
+ * are interpolated, not differentiated.
  */
 #define _DEFAULT_SOURCE /* j0, j1, y0, y1 */
 #include <math.h>
@@ -54,20 +57,22 @@ static double complex complex_of(double re, double im)
 enum {
     GL_N = 16,          /* Gauss-Legendre points per quadrature panel */
     STENCIL = 6,        /* interpolation points per direction */
-    MAX_MODES = 64,     /* evanescent modes kept at most */
+    MAX_MODES = BEM_FD_POINT_MODES, /* evanescent modes kept at most */
     MODEL_ORDER = 4     /* (nu/k)^n terms subtracted analytically, n = 1..4 */
 };
 
 /* Where the near table ends and John's series starts, in units of h. */
 #define FAR_START 1.0
-/* Evanescent modes are dropped where c_1 K0(k_1 R) < EVANESCENT_FLOOR / h. */
+/* Evanescent modes are dropped where c_1 K0(k_1 R) < EVANESCENT_FLOOR / h,
+ * and mode m (> 1) where c_m K0(k_m R) < MODE_FLOOR / h. */
 #define EVANESCENT_FLOOR 1e-10
+#define MODE_FLOOR 1e-14
 /* Points may stand this far (times h) outside the fluid (round-off). */
 #define DEPTH_SLACK 1e-9
 /* Table sizes: the near grid has NEAR_R0 + NEAR_R1 nu h points in R and
  * NEAR_D0 + NEAR_D1 nu h in d (the waves shorten as nu h grows); the far
- * grid steps h / FAR_R_DIV in R and has FAR_S_N points over 0 <= s <= 2h.
- * share/doc/bem.md gives the accuracy they reach. */
+ * grid steps h / FAR_R_DIV in R.  share/doc/bem.md gives the accuracy they
+ * reach. */
 #ifndef NEAR_R0
 #define NEAR_R0 48
 #endif
@@ -81,10 +86,7 @@ enum {
 #define NEAR_D1 3.0
 #endif
 #ifndef FAR_R_DIV
-#define FAR_R_DIV 16.0
-#endif
-#ifndef FAR_S_N
-#define FAR_S_N 49
+#define FAR_R_DIV 64.0
 #endif
 /* The propagating mode's J0, J1, Y0, Y1 of k0 R: libm below BESSEL_LO, a
  * table of step 1 / BESSEL_DIV up to BESSEL_HI (6-point Lagrange, about
@@ -117,13 +119,19 @@ struct bem_green_fd {
     double *near, *near_deep;
     int deep_first;
     double lden[STENCIL];
-    /* far table: uniform in R from far_start, in s from 0 to 2h */
-    int fr_n, fs_n;
-    double fr_step, fs_step;
+    /* far table: uniform in R from far_start, fr_n rows of MAX_MODES pairs
+     * {c_m K0(k_m R), d/dR of it}; far_nm[i] modes matter from row i on */
+    int fr_n;
+    double fr_step;
     double *far;
+    unsigned char *far_nm;
     int nmodes;
     double km[MAX_MODES], cm[MAX_MODES];
+    double prop_c;            /* 2 pi k0 / prop_den: P = prop_c a(z) a(zeta) */
     double bessel[BESSEL_N][4];   /* J0, J1, Y0, Y1 at BESSEL_LO + i / BESSEL_DIV */
+    /* Hankel's P and Q of orders 0 and 1 as polynomials in 1/x^2 (Q less a
+     * factor 1/x), highest power first */
+    double hank_p[2][BESSEL_TERMS / 2], hank_q[2][BESSEL_TERMS / 2];
 };
 
 /* ---- dispersion relation -------------------------------------------------- */
@@ -314,6 +322,10 @@ static void interpolate(const double *tab, int n2s, const stencil_w *s1, const s
 
 /* ---- the propagating mode's Bessel functions ------------------------------- */
 
+/* The table, and Hankel's coefficients: J_n = sqrt(2/(pi x)) (P cos chi
+ * - Q sin chi), Y_n = sqrt(2/(pi x)) (P sin chi + Q cos chi), chi = x -
+ * (n/2 + 1/4) pi, with P and Q the even and odd terms of sum_k i^-k a_k(n)
+ * / x^k, a_k = a_{k-1} (4n^2 - (2k-1)^2) / (8k), k < BESSEL_TERMS. */
 static void bessel_table(bem_green_fd *c)
 {
     for (int i = 0; i < BESSEL_N; i++) {
@@ -323,32 +335,38 @@ static void bessel_table(bem_green_fd *c)
         c->bessel[i][2] = y0(x);
         c->bessel[i][3] = y1(x);
     }
+    enum { H = BESSEL_TERMS / 2 };
+    for (int n = 0; n < 2; n++) {
+        double mu = 4.0 * n * n, a = 1.0;
+        c->hank_p[n][H - 1] = 1.0;
+        for (int k = 1; k < BESSEL_TERMS; k++) {
+            a *= (mu - (2.0 * k - 1.0) * (2.0 * k - 1.0)) / (8.0 * k);
+            double sign = (k & 3) == 2 || (k & 3) == 3 ? -1.0 : 1.0; /* i^-k */
+            if (k & 1)
+                c->hank_q[n][H - 1 - k / 2] = sign * a;
+            else
+                c->hank_p[n][H - 1 - k / 2] = sign * a;
+        }
+    }
 }
 
-/* Hankel's expansion for large x: J_n = sqrt(2/(pi x)) (P cos chi - Q sin
- * chi), Y_n = sqrt(2/(pi x)) (P sin chi + Q cos chi), chi = x - (n/2 +
- * 1/4) pi, with P and Q the even and odd terms of sum_k i^-k a_k(n) / x^k,
- * a_k = a_{k-1} (4n^2 - (2k-1)^2) / (8k). */
-static void bessel_large(double x, double out[4])
+/* Hankel's expansion for x >= BESSEL_HI: about 1e-12 */
+static void bessel_large(const bem_green_fd *c, double x, double out[4])
 {
+    enum { H = BESSEL_TERMS / 2 };
     double sx = sin(x), cx = cos(x); /* one sincos call with -O2 */
     /* chi_0 = x - pi/4, chi_1 = chi_0 - pi/2 */
     const double r2 = 0.70710678118654752440;
     double c0 = r2 * (cx + sx), s0 = r2 * (sx - cx);
-    double amp = sqrt(2.0 / (PI * x));
+    double y = 1.0 / x, y2 = y * y;
+    double amp = sqrt(2.0 / PI * y);
     for (int n = 0; n < 2; n++) {
-        double mu = 4.0 * n * n, a = 1.0, p = 1.0, q = 0.0, xk = 1.0;
-        for (int k = 1; k < BESSEL_TERMS; k++) {
-            a *= (mu - (2.0 * k - 1.0) * (2.0 * k - 1.0)) / (8.0 * k);
-            xk *= x;
-            double t = a / xk;
-            switch (k & 3) { /* i^-k: -i, -1, i, 1 */
-            case 1: q += t; break;
-            case 2: p -= t; break;
-            case 3: q -= t; break;
-            default: p += t; break;
-            }
+        double p = c->hank_p[n][0], q = c->hank_q[n][0];
+        for (int k = 1; k < H; k++) {
+            p = p * y2 + c->hank_p[n][k];
+            q = q * y2 + c->hank_q[n][k];
         }
+        q *= y;
         double cc = n ? s0 : c0, ss = n ? -c0 : s0;
         out[n] = amp * (p * cc - q * ss);
         out[2 + n] = amp * (p * ss + q * cc);
@@ -366,7 +384,7 @@ static void bessel01(const bem_green_fd *c, double x, int with_y, double out[4])
         return;
     }
     if (x >= BESSEL_HI) {
-        bessel_large(x, out);
+        bessel_large(c, x, out);
         return;
     }
     stencil_w st;
@@ -596,39 +614,30 @@ static int build_near_deep(bem_green_fd *c)
     return 0;
 }
 
-/* The far table: E(R, s) = 1/2 sum_m c_m K0(k_m R) cos(k_m s) and its
- * derivatives, R from far_start to far_end, s from 0 to 2h. */
+/* The far table: c_m K0(k_m R) and -c_m k_m K1(k_m R) of every mode at R
+ * from far_start to far_end, and the number of modes above MODE_FLOOR / h
+ * at each R (the largest of a stencil is its first row's). */
 static int build_far(bem_green_fd *c)
 {
-    int nr = c->fr_n, ns = c->fs_n;
-    c->far = calloc((size_t)nr * (size_t)ns * 3, sizeof *c->far);
-    double *cs = malloc((size_t)ns * 2 * (size_t)c->nmodes * sizeof *cs);
-    if (!c->far || !cs) {
-        free(cs);
+    int nr = c->fr_n;
+    c->far = calloc((size_t)nr * MAX_MODES * 2, sizeof *c->far);
+    c->far_nm = calloc((size_t)nr, 1);
+    if (!c->far || !c->far_nm)
         return -1;
-    }
-    for (int m = 0; m < c->nmodes; m++)
-        for (int l = 0; l < ns; l++) {
-            double s = l * c->fs_step;
-            cs[(size_t)(2 * m) * (size_t)ns + (size_t)l] = cos(c->km[m] * s);
-            cs[(size_t)(2 * m + 1) * (size_t)ns + (size_t)l] = sin(c->km[m] * s);
-        }
     for (int i = 0; i < nr; i++) {
         double R = c->far_start + i * c->fr_step;
-        double *row = c->far + (size_t)i * (size_t)ns * 3;
+        double *row = c->far + (size_t)i * MAX_MODES * 2;
+        int nm = 1;
         for (int m = 0; m < c->nmodes && c->km[m] * R < 50.0; m++) {
             double k0v, k1v;
             bessel_k01(c->km[m] * R, &k0v, &k1v);
-            double a = 0.5 * c->cm[m];
-            const double *cm_ = cs + (size_t)(2 * m) * (size_t)ns, *sm = cm_ + ns;
-            for (int l = 0; l < ns; l++) {
-                row[3 * l] += a * k0v * cm_[l];
-                row[3 * l + 1] -= a * c->km[m] * k1v * cm_[l];
-                row[3 * l + 2] -= a * c->km[m] * k0v * sm[l];
-            }
+            row[2 * m] = c->cm[m] * k0v;
+            row[2 * m + 1] = -c->cm[m] * c->km[m] * k1v;
+            if (row[2 * m] * c->h >= MODE_FLOOR)
+                nm = m + 1;
         }
+        c->far_nm[i] = (unsigned char)nm;
     }
-    free(cs);
     return 0;
 }
 
@@ -653,10 +662,12 @@ int bem_green_fd_new(double nu, double h, bem_green_fd **out, hk_error *err)
     c->k0 = propagating_root(nu * h) / h;
     double x = c->k0 * h;
     c->prop_den = -expm1(-4.0 * x) + 4.0 * x * exp(-2.0 * x);
+    c->prop_c = 2.0 * PI * c->k0 / c->prop_den;
     c->b = fmin(1.0 / nu, h);
     c->far_start = FAR_START * h;
 
-    /* evanescent roots: enough that K0(k_m far_start) is negligible */
+    /* evanescent roots: enough that K0(k_m far_start) is negligible (mode
+     * MAX_MODES + 1 has k h > (MAX_MODES + 1/2) pi: below 1e-17 / h) */
     c->nmodes = 0;
     for (int m = 1; m <= MAX_MODES; m++) {
         double km = evanescent_root(nu * h, m) / h;
@@ -678,8 +689,6 @@ int bem_green_fd_new(double nu, double h, bem_green_fd **out, hk_error *err)
     c->far_end = R;
     c->fr_step = h / FAR_R_DIV;
     c->fr_n = (int)ceil((c->far_end - c->far_start) / c->fr_step) + 1;
-    c->fs_n = FAR_S_N;
-    c->fs_step = 2.0 * h / (c->fs_n - 1);
 
     double grow = nu * h;
     c->gr = (graded_grid){.n = NEAR_R0 + (int)ceil(NEAR_R1 * grow), .len = c->far_start, .c = 0.1};
@@ -702,6 +711,7 @@ void bem_green_fd_free(bem_green_fd *ctx)
     free(ctx->near);
     free(ctx->near_deep);
     free(ctx->far);
+    free(ctx->far_nm);
     free(ctx);
 }
 
@@ -713,7 +723,8 @@ void bem_green_fd_free(bem_green_fd *ctx)
  * the |s2| term (d >= h) from near_deep. */
 static void near_real(const bem_green_fd *c, double R, double s1, double as2, double sg2, double out[4])
 {
-    double d1 = fmax(2.0 * c->h - s1, 0.0), d2 = 2.0 * c->h - as2;
+    double d1 = 2.0 * c->h - s1, d2 = 2.0 * c->h - as2;
+    d1 = d1 > 0.0 ? d1 : 0.0;
     stencil_w sr, sd1, sd2;
     stencil(grid_pos(&c->gr, R), c->gr.n, c->lden, &sr);
     stencil(grid_pos(&c->gd, d1), c->gd.n, c->lden, &sd1);
@@ -729,25 +740,65 @@ static void near_real(const bem_green_fd *c, double R, double s1, double as2, do
     out[3] = as2 > 0 ? sg2 * t2[2] : 0.0; /* W is even in s2: 0 at s2 = 0, not the table's 1e-9 */
 }
 
-/* The tabulated evanescent part E(R, s1) + E(R, |s2|), R >= far_start,
- * out as near_real's. */
-static void far_evanescent(const bem_green_fd *c, double R, double s1, double as2, double sg2, double out[4])
+/* The evanescent modes at R >= far_start between the points p and q:
+ * out = {value, d/dR, d/dz, d/dzeta}. */
+static void far_evanescent(const bem_green_fd *c, double R, const bem_fd_point *p,
+                           const bem_fd_point *q, double out[4])
 {
-    if (R >= c->far_end) {
-        out[0] = out[1] = out[2] = out[3] = 0;
+    out[0] = out[1] = out[2] = out[3] = 0;
+    if (R >= c->far_end)
         return;
-    }
-    stencil_w sr, ss1, ss2;
+    stencil_w sr;
     stencil((R - c->far_start) / c->fr_step, c->fr_n, c->lden, &sr);
-    stencil(s1 / c->fs_step, c->fs_n, c->lden, &ss1);
-    stencil(as2 / c->fs_step, c->fs_n, c->lden, &ss2);
-    double a[3], b[3];
-    interpolate(c->far, c->fs_n, &sr, &ss1, a);
-    interpolate(c->far, c->fs_n, &sr, &ss2, b);
-    out[0] = a[0] + b[0];
-    out[1] = a[1] + b[1];
-    out[2] = a[2];
-    out[3] = as2 > 0 ? sg2 * b[2] : 0.0;
+    int nm = c->far_nm[sr.first];
+    const double *tab = c->far + (size_t)sr.first * MAX_MODES * 2;
+    for (int m = 0; m < nm; m++) {
+        double k0v = 0, k1v = 0;
+        for (int a = 0; a < STENCIL; a++) {
+            k0v += sr.w[a] * tab[a * MAX_MODES * 2 + 2 * m];
+            k1v += sr.w[a] * tab[a * MAX_MODES * 2 + 2 * m + 1];
+        }
+        double cp = p->cs[m][0], sp = p->cs[m][1], cq = q->cs[m][0], sq = q->cs[m][1];
+        double cc = cp * cq, km = c->km[m] * k0v;
+        out[0] += k0v * cc;
+        out[1] += k1v * cc;
+        out[2] -= km * sp * cq;
+        out[3] -= km * cp * sq;
+    }
+}
+
+/* z within the fluid (callers check the slack first) */
+static double clamp_depth(const bem_green_fd *c, double z)
+{
+    return z < -c->h ? -c->h : z > 0.0 ? 0.0 : z; /* not fmin, fmax: calls at -O2 */
+}
+
+/* the propagating mode's factors of a point: a = e^{k0 z}(1 + e^{-2 k0 (z+h)})
+ * (2 e^{-k0 h} cosh k0(z+h), without overflow), az = (da/dz) / a */
+static void point_propagating(const bem_green_fd *c, double z, bem_fd_point *out)
+{
+    double e = exp(-2.0 * c->k0 * (z + c->h));
+    out->a = exp(c->k0 * z) * (1.0 + e);
+    out->az = c->k0 * (1.0 - e) / (1.0 + e);
+}
+
+static void point_modes(const bem_green_fd *c, double z, bem_fd_point *out)
+{
+    for (int m = 0; m < c->nmodes; m++) {
+        double t = c->km[m] * (z + c->h);
+        out->cs[m][0] = cos(t);
+        out->cs[m][1] = sin(t);
+    }
+    out->nm = c->nmodes;
+}
+
+void bem_green_fd_point(const bem_green_fd *ctx, double z, bem_fd_point *out)
+{
+    if (!ctx || !out)
+        return;
+    z = clamp_depth(ctx, z);
+    point_propagating(ctx, z, out);
+    point_modes(ctx, z, out);
 }
 
 static void set_nan(double complex *gw, double complex grad[3])
@@ -761,7 +812,8 @@ static void set_nan(double complex *gw, double complex grad[3])
 /* Gw (whole = 0) or G itself (whole = 1: Gw + 1/r + 1/r_b, what John's
  * series gives without subtractions) and its gradients in x (gx) and in
  * xi (gxi, may be NULL). */
-static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi[3], int whole,
+static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                     const bem_fd_point *px, const bem_fd_point *pxi, int whole,
                      double complex *gw, double complex gx[3], double complex gxi[3])
 {
     const double h = ctx->h, k0 = ctx->k0;
@@ -773,17 +825,31 @@ static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi
             set_nan(gw, gxi);
         return;
     }
-    z = fmin(fmax(z, -h), 0.0);
-    zeta = fmin(fmax(zeta, -h), 0.0);
+    z = clamp_depth(ctx, z);
+    zeta = clamp_depth(ctx, zeta);
     double dx = x[0] - xi[0], dy = x[1] - xi[1];
     double R = sqrt(dx * dx + dy * dy); /* finite points within the fluid: no overflow */
     double s1 = z + zeta + 2.0 * h, s2 = z - zeta, as2 = fabs(s2), sg2 = s2 < 0 ? -1.0 : 1.0;
 
+    /* the points' depth factors: the caller's, else computed here (the
+     * modes only where they are used) */
+    bem_fd_point own_x, own_xi;
+    int need_modes = R >= ctx->far_start && R < ctx->far_end;
+    if (!px) {
+        point_propagating(ctx, z, &own_x);
+        if (need_modes)
+            point_modes(ctx, z, &own_x);
+        px = &own_x;
+    }
+    if (!pxi) {
+        point_propagating(ctx, zeta, &own_xi);
+        if (need_modes)
+            point_modes(ctx, zeta, &own_xi);
+        pxi = &own_xi;
+    }
     /* propagating mode: P = pi cosh k0(z+h) cosh k0(zeta+h) / N0 */
-    double ez = exp(-2.0 * k0 * (z + h)), ezeta = exp(-2.0 * k0 * (zeta + h));
-    double P = PI * 2.0 * k0 * exp(k0 * (z + zeta)) * (1.0 + ez) * (1.0 + ezeta) / ctx->prop_den;
-    double Pz = k0 * (1.0 - ez) / (1.0 + ez);          /* (dP/dz) / P */
-    double Pzeta = k0 * (1.0 - ezeta) / (1.0 + ezeta); /* (dP/dzeta) / P */
+    double P = ctx->prop_c * px->a * pxi->a;
+    double Pz = px->az, Pzeta = pxi->az; /* (dP/dz) / P, (dP/dzeta) / P */
     double kr = k0 * R, bes[4];
     bessel01(ctx, kr, R >= ctx->far_start, bes);
     double J0 = bes[0], J1 = bes[1];
@@ -821,11 +887,12 @@ static void evaluate(const bem_green_fd *ctx, const double x[3], const double xi
     } else {
         double Y0 = bes[2], Y1 = bes[3];
         double e[4];
-        far_evanescent(ctx, R, s1, as2, sg2, e);
+        far_evanescent(ctx, R, px, pxi, e);
         re = -P * Y0 + e[0];
         re_r = P * k0 * Y1 + e[1];
-        re_a = e[2];
-        re_b = e[3];
+        /* as the terms in s1 and s2: d/dz = a + b, d/dzeta = a - b */
+        re_a = 0.5 * (e[2] + e[3]);
+        re_b = 0.5 * (e[2] - e[3]);
         if (!whole) {
             double r = sqrt(R * R + s2 * s2), rb = sqrt(R * R + s1 * s1);
             double r3 = 1.0 / (r * r * r), rb3 = 1.0 / (rb * rb * rb);
@@ -860,27 +927,45 @@ void bem_green_finite(const bem_green_fd *ctx, const double x[3], const double x
         set_nan(gw, grad);
         return;
     }
-    evaluate(ctx, x, xi, 0, gw, grad ? grad : g, NULL);
+    evaluate(ctx, x, xi, NULL, NULL, 0, gw, grad ? grad : g, NULL);
 }
 
-void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
-                           double complex *gw, double complex gx[3], double complex gxi[3])
-{
-    if (!ctx || !x || !xi) {
-        set_nan(gw, gx);
-        set_nan(gw, gxi);
-        return;
-    }
-    evaluate(ctx, x, xi, 0, gw, gx, gxi);
-}
-
-void bem_green_finite_whole_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
-                                 double complex *g, double complex gx[3], double complex gxi[3])
+/* The pair forms: both gradients, NaN for a null argument */
+static void pair(const bem_green_fd *ctx, const double x[3], const bem_fd_point *px,
+                 const double xi[3], const bem_fd_point *pxi, int whole, double complex *g,
+                 double complex gx[3], double complex gxi[3])
 {
     if (!ctx || !x || !xi) {
         set_nan(g, gx);
         set_nan(g, gxi);
         return;
     }
-    evaluate(ctx, x, xi, 1, g, gx, gxi);
+    evaluate(ctx, x, xi, px, pxi, whole, g, gx, gxi);
+}
+
+void bem_green_finite_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                           double complex *gw, double complex gx[3], double complex gxi[3])
+{
+    pair(ctx, x, NULL, xi, NULL, 0, gw, gx, gxi);
+}
+
+void bem_green_finite_whole_pair(const bem_green_fd *ctx, const double x[3], const double xi[3],
+                                 double complex *g, double complex gx[3], double complex gxi[3])
+{
+    pair(ctx, x, NULL, xi, NULL, 1, g, gx, gxi);
+}
+
+void bem_green_finite_pair_at(const bem_green_fd *ctx, const double x[3], const bem_fd_point *px,
+                              const double xi[3], const bem_fd_point *pxi, double complex *gw,
+                              double complex gx[3], double complex gxi[3])
+{
+    pair(ctx, x, px, xi, pxi, 0, gw, gx, gxi);
+}
+
+void bem_green_finite_whole_pair_at(const bem_green_fd *ctx, const double x[3],
+                                    const bem_fd_point *px, const double xi[3],
+                                    const bem_fd_point *pxi, double complex *g,
+                                    double complex gx[3], double complex gxi[3])
+{
+    pair(ctx, x, px, xi, pxi, 1, g, gx, gxi);
 }

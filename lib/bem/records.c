@@ -125,13 +125,12 @@ int bem_put_records(hdb_set *set, const bem_results *res, const bem_options *opt
             rc = put(set, "hydro/rao", HDB_C128, 3, dx, rao, nx, "m/m, rad/m",
                      "motion response per unit wave amplitude", err);
     }
-    if (!rc && res->has_limits) {
+    if (!rc && (res->has_limits & BEM_LIMIT_ZERO))
         rc = put(set, "hydro/added_mass_zero", HDB_F64, 2, d2, res->added_mass_zero,
                  36 * sizeof(double), ua, "added mass at zero frequency", err);
-        if (!rc)
-            rc = put(set, "hydro/added_mass_inf", HDB_F64, 2, d2, res->added_mass_inf,
-                     36 * sizeof(double), ua, "added mass at infinite frequency", err);
-    }
+    if (!rc && (res->has_limits & BEM_LIMIT_INF))
+        rc = put(set, "hydro/added_mass_inf", HDB_F64, 2, d2, res->added_mass_inf,
+                 36 * sizeof(double), ua, "added mass at infinite frequency", err);
     if (!rc)
         rc = bem_put_drift_records(set, res, err);
     if (!rc)

@@ -38,7 +38,7 @@ void bem_options_init(bem_options *opt)
     opt->rho = 1025.0;
     opt->g = 9.81;
     opt->depth = INFINITY;
-    opt->limits = 1;
+    opt->limits = BEM_LIMITS;
 }
 
 void bem_results_free(bem_results *res)
@@ -236,23 +236,27 @@ static void haskind_forces(const solver *s, double omega, double k, double beta_
 /* The damping from the energy the body radiates to infinity, by Newman's
  * relation with the Haskind forces over all headings:
  * B_jj = k / (8 pi rho g c_g) int_0^2pi |X_j(beta)|^2 dbeta (trapezoidal
- * rule, spectrally accurate for the periodic integrand). */
-enum { FAR_HEADINGS = 72 };
-
+ * rule over bem_far_angles headings: exact for the band-limited periodic
+ * integrand). */
 static void far_field_damping(const solver *s, double omega, double k, double out[6])
 {
     double cg = isfinite(s->depth)
                     ? 0.5 * omega / k * (1.0 + 2.0 * k * s->depth / sinh(2.0 * k * s->depth))
                     : 0.5 * s->g / omega;
+    long long nq = (long long)bem_far_angles(k, bem_plan_radius(s->p, s->n));
     double sum[6] = {0, 0, 0, 0, 0, 0};
-    for (int q = 0; q < FAR_HEADINGS; q++) {
+#ifdef _OPENMP
+    int nthr = s->threads > 0 ? s->threads : omp_get_max_threads();
+#pragma omp parallel for num_threads(nthr) schedule(static) reduction(+ : sum[:6])
+#endif
+    for (long long q = 0; q < nq; q++) {
         double complex h[6];
-        haskind_forces(s, omega, k, 360.0 * q / FAR_HEADINGS, h);
+        haskind_forces(s, omega, k, 360.0 * (double)q / (double)nq, h);
         for (int m = 0; m < 6; m++)
             sum[m] += creal(h[m]) * creal(h[m]) + cimag(h[m]) * cimag(h[m]);
     }
     for (int m = 0; m < 6; m++)
-        out[m] = k / (8.0 * M_PI * s->rho * s->g * cg) * sum[m] * (2.0 * M_PI / FAR_HEADINGS);
+        out[m] = k / (8.0 * M_PI * s->rho * s->g * cg) * sum[m] * (2.0 * M_PI / (double)nq);
 }
 
 /* With opt.drift: the potentials of frequency iw on the whole body (the
@@ -305,6 +309,30 @@ static int choose_lid(solver *s, double omega, problem_kind kind, hk_error *err)
     return HK_OK;
 }
 
+/* The right-hand sides, the solve and the potentials of class c with the
+ * workspace w (the classes share nothing else they write) */
+static int solve_class(solver *s, int c, double omega, double k, size_t nb, bem_dense_work *w,
+                       double *rcond, int *refined, hk_error *err)
+{
+    size_t n = s->n, ld = s->m, ncol = (size_t)s->nmode[c] + nb;
+    double complex *B = s->rhs + (size_t)c * s->m * (6 + s->nb);
+    double complex *P = s->phi + (size_t)c * s->m * (6 + s->nb);
+    fill_rhs(s, c, omega, k, nb, B);
+    if (s->direct) { /* (2 pi - D) phi = -S dphi/dn */
+        potentials(s, c, ncol, B, P);
+        for (size_t q = 0; q < s->m * ncol; q++)
+            P[q] = -P[q];
+    }
+    /* the lid's extra equations: least squares, else an LU */
+    double complex *X = s->direct ? P : B;
+    int rc = s->rows > n ? bem_dense_lsq(s->rows, n, ncol, s->K[c], ld, X, ld, w, rcond, refined,
+                                         err)
+                         : bem_dense_lu(n, ncol, s->K[c], ld, X, ld, w, rcond, refined, err);
+    if (!rc && ncol && !s->direct)
+        potentials(s, c, ncol, B, P);
+    return rc;
+}
+
 static int solve_one(solver *s, double omega, problem_kind kind, double complex F[36],
                      bem_results *res, size_t iw, hk_error *err)
 {
@@ -328,7 +356,7 @@ static int solve_one(solver *s, double omega, problem_kind kind, double complex 
         k = nu;
 #endif
     }
-    size_t nb = kind == KIND_WAVE ? s->nb : 0, n = s->n, ld = s->m;
+    size_t nb = kind == KIND_WAVE ? s->nb : 0, n = s->n;
     /* the lid's rows only where an irregular frequency may be */
     s->rows = n;
     if (s->nl_fine && omega >= s->lid_from) {
@@ -343,6 +371,12 @@ static int solve_one(solver *s, double omega, problem_kind kind, double complex 
             res->nlid_fewest = s->nl;
     }
     double t0 = now_seconds();
+#ifdef BEM_HAVE_FINITE
+    /* what the finite-depth G needs of each row's point, once for all pairs */
+    if (s->finite_green && s->fd_pt)
+        for (size_t i = 0; i < s->rows; i++)
+            bem_green_fd_point(s->fd, i < n ? s->p[i].c[2] : s->lid[i - n][2], s->fd_pt + i);
+#endif
     /* the deep-water table, once a run (counted in the first assembly):
      * it costs about as much as 4e5 direct evaluations, so small meshes
      * go without */
@@ -354,35 +388,34 @@ static int solve_one(solver *s, double omega, problem_kind kind, double complex 
     }
     bem_assemble(s, nu, kind);
     double t1 = now_seconds();
+    /* the classes' solves, side by side when s->nconc > 1 */
+    int rcs[MAX_CLS] = {0}, refined[MAX_CLS] = {0};
+    double rcond[MAX_CLS] = {0};
+    hk_error errs[MAX_CLS];
+    int blas_before = s->nconc > 1 ? bem_blas_threads(1) : 0;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(s->nconc) schedule(dynamic, 1) if (s->nconc > 1)
+#endif
     for (int c = 0; c < s->ncls; c++) {
-        size_t ncol = (size_t)s->nmode[c] + nb;
-        double complex *B = s->rhs + (size_t)c * s->m * (6 + s->nb);
-        double complex *P = s->phi + (size_t)c * s->m * (6 + s->nb);
-        fill_rhs(s, c, omega, k, nb, B);
-        if (s->direct) { /* (2 pi - D) phi = -S dphi/dn */
-            potentials(s, c, ncol, B, P);
-            for (size_t q = 0; q < s->m * ncol; q++)
-                P[q] = -P[q];
+        int me = 0;
+#ifdef _OPENMP
+        me = s->nconc > 1 ? omp_get_thread_num() : 0;
+#endif
+        rcs[c] = solve_class(s, c, omega, k, nb, s->work[me], &rcond[c], &refined[c], &errs[c]);
+    }
+    if (s->nconc > 1)
+        bem_blas_threads(blas_before);
+    for (int c = 0; c < s->ncls; c++) {
+        if (rcs[c]) {
+            if (err)
+                *err = errs[c];
+            return hk_fail_prefix(err, rcs[c], "omega = %g rad/s", omega);
         }
-        /* the lid's extra equations: least squares (QR), else an LU */
-        double rcond = 0;
-        int refined = 0;
-        double complex *X = s->direct ? P : B;
-        int rc = s->rows > n ? bem_dense_lsq(s->rows, n, ncol, s->K[c], ld, X, ld, s->work,
-                                             &rcond, &refined, err)
-                             : bem_dense_lu(n, ncol, s->K[c], ld, X, ld, s->work, &rcond,
-                                            &refined, err);
-        if (rc)
-            return hk_fail_prefix(err, rc, "omega = %g rad/s", omega);
-        res->nrefined += (size_t)refined;
+        res->nrefined += (size_t)refined[c];
         res->nfactored++;
-        rc = bem_note_rcond(res, omega, iw, c, rcond, err);
+        int rc = bem_note_rcond(res, omega, iw, c, rcond[c], err);
         if (rc) /* condition.c */
             return rc;
-        if (ncol == 0)
-            continue;
-        if (!s->direct)
-            potentials(s, c, ncol, B, P);
     }
     radiation_forces(s, F);
     if (kind == KIND_WAVE)
@@ -441,6 +474,9 @@ static int check_options(const bem_options *o, hk_error *err)
     for (int c = 0; c < 3; c++)
         if (!isfinite(o->reference[c]))
             return hk_fail(err, HK_EINVAL, "the reference point is not finite");
+    if (o->limits & ~BEM_LIMITS)
+        return hk_fail(err, HK_EINVAL, "limits = %d: not a combination of BEM_LIMIT_ZERO and "
+                       "BEM_LIMIT_INF", o->limits);
     if (o->nomega == 0 && !o->limits)
         return hk_fail(err, HK_EINVAL, "nothing to compute: no frequencies and no limits");
     return HK_OK;
@@ -524,9 +560,11 @@ static void free_solver(solver *s)
     free(s->phi);
     bem_green_deep_tab_free(s->deep_tab);
     free(s->lid_coarse);
-    bem_dense_work_free(s->work);
+    for (int c = 0; c < MAX_CLS; c++)
+        bem_dense_work_free(s->work[c]);
 #ifdef BEM_HAVE_FINITE
     bem_green_fd_free(s->fd);
+    free(s->fd_pt);
 #endif
 }
 
@@ -560,7 +598,26 @@ static int alloc_solver(solver *s, size_t n, hk_error *err)
     s->phi = malloc(cols * sizeof *s->phi);
     if (!s->rhs || !s->phi)
         return hk_fail(err, HK_ENOMEM, "out of memory for the right-hand sides");
-    return bem_dense_work_new(s->m, n, 6 + s->nb, &s->work, err);
+#ifdef BEM_HAVE_FINITE
+    if (isfinite(s->depth)) {
+        s->fd_pt = malloc(s->m * sizeof *s->fd_pt);
+        if (!s->fd_pt)
+            return hk_fail(err, HK_ENOMEM, "out of memory for the depth factors");
+    }
+#endif
+    /* the classes side by side when there are no more threads than classes
+     * (and the BLAS's own threads can be set to one meanwhile) */
+    int nthr = 1;
+#ifdef _OPENMP
+    nthr = s->threads > 0 ? s->threads : omp_get_max_threads();
+#endif
+    s->nconc = s->ncls > 1 && nthr > 1 && nthr <= s->ncls && bem_blas_threads(0) > 0 ? nthr : 1;
+    for (int t = 0; t < s->nconc; t++) {
+        int rc = bem_dense_work_new(s->m, n, 6 + s->nb, &s->work[t], err);
+        if (rc)
+            return rc;
+    }
+    return HK_OK;
 }
 
 static void store_radiation(const double complex F[36], double omega, double *a, double *b)
@@ -610,8 +667,9 @@ int bem_solve(const hk_mesh *mesh, const bem_options *opt, bem_results **out, hk
 int bem_solve_layer(const hk_mesh *mesh, const bem_options *opt, bem_results **out,
                     double layer_a[36], double flux[6], hk_error *err)
 {
-    if (!isfinite(opt->depth) || !opt->limits)
-        return hk_fail(err, HK_EINVAL, "bem_solve_layer: needs a finite depth and the limits");
+    if (!isfinite(opt->depth) || !(opt->limits & BEM_LIMIT_ZERO))
+        return hk_fail(err, HK_EINVAL, "bem_solve_layer: needs a finite depth and the zero-"
+                       "frequency limit");
     return solve_all(mesh, opt, out, layer_a, flux, err);
 }
 
@@ -701,15 +759,19 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
         }
     }
     double complex F[36];
-    size_t total = opt->nomega + (opt->limits ? 2 : 0), step = 0;
-    if (!rc && opt->limits) {
-        s.finite_limit = isfinite(opt->depth);
+    int want_zero = (opt->limits & BEM_LIMIT_ZERO) != 0;
+    int want_inf = (opt->limits & BEM_LIMIT_INF) != 0;
+    size_t total = opt->nomega + (size_t)want_zero + (size_t)want_inf, step = 0;
+    s.finite_limit = isfinite(opt->depth);
+    if (!rc && want_zero) {
         if (opt->progress)
             opt->progress(opt->progress_ctx, step++, total, 0.0);
         bem_limit_green_init(&s.lim, 0, opt->depth);
         rc = solve_one(&s, 0.0, KIND_ZERO, F, res, 0, err);
-        if (!rc)
+        if (!rc) {
             store_radiation(F, 0, res->added_mass_zero, NULL);
+            res->has_limits |= BEM_LIMIT_ZERO;
+        }
         if (!rc && s.finite_limit) {
             double q[6];
             mode_flux(&s, q);
@@ -719,14 +781,15 @@ static int solve_all(const hk_mesh *mesh, const bem_options *opt, bem_results **
                 memcpy(layer_q, q, sizeof q);
             layer_infinities(q, res->added_mass_zero);
         }
-        if (!rc && opt->progress)
+    }
+    if (!rc && want_inf) {
+        if (opt->progress)
             opt->progress(opt->progress_ctx, step++, total, INFINITY);
         bem_limit_green_init(&s.lim, 1, opt->depth);
-        if (!rc)
-            rc = solve_one(&s, INFINITY, KIND_INF, F, res, 0, err);
+        rc = solve_one(&s, INFINITY, KIND_INF, F, res, 0, err);
         if (!rc) {
             store_radiation(F, 0, res->added_mass_inf, NULL);
-            res->has_limits = 1;
+            res->has_limits |= BEM_LIMIT_INF;
         }
     }
     for (size_t w = 0; !rc && w < opt->nomega; w++) {

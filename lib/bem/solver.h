@@ -27,7 +27,12 @@ typedef struct solver {
     double (*lid_coarse)[3];                  /* owned */
     double grid_fine, grid;                   /* grid steps, m; 0: the mesh's panels */
     double grid_coarse, grid_used;            /* lid_coarse asked for, and its step */
-    bem_dense_work *work;                     /* of the dense solves (dense.c) */
+    /* the dense solves (dense.c): nconc classes at a time, each with a
+     * workspace and the BLAS in one thread, when the threads are no more
+     * than the classes (solve_one); else one after another, the BLAS with
+     * its own threads */
+    int nconc;
+    bem_dense_work *work[MAX_CLS];
     double lid_weight;                        /* of the lid's equations: grid / grid_fine */
     int lid_fine_only;                        /* BEM_LID_FINE: no coarser grids */
     size_t m;                                 /* rows: n + nl, the leading dimension */
@@ -47,6 +52,7 @@ typedef struct solver {
     size_t nb;
 #ifdef BEM_HAVE_FINITE
     bem_green_fd *fd;
+    bem_fd_point *fd_pt;                      /* m: fd's depth factors of the rows' points */
 #endif
     bem_green_deep_tab *deep_tab;             /* built at the first deep-water frequency */
     double complex *K[MAX_CLS], *S[MAX_CLS];  /* column-major m x n */

@@ -37,6 +37,10 @@ done
 "$HDB" ls zero.hdb | grep -q '^hydro/added_mass_zero' || fail "--omega 0,1: no hydro/added_mass_zero"
 "$HDB" ls zero.hdb | grep -q '^hydro/added_mass_inf' && fail "--omega 0,1 wrote hydro/added_mass_inf"
 same plain.hdb zero.hdb hydro/added_mass_zero
+# ... and only that one solved: bem/rcond has the zero limit's condition alone
+"$HDB" cat --json zero.hdb bem/rcond > zr.json 2>&1 || fail "--omega 0,1: no bem/rcond"
+grep -q '"rcond_zero"' zr.json || fail "--omega 0,1: no rcond_zero: $(cat zr.json)"
+grep -q '"rcond_inf"' zr.json && fail "--omega 0,1 solved the infinite frequency too: $(cat zr.json)"
 "$BEM" -q --period 0 mesh.hdb -o inf.hdb 2> e.err || fail "--period 0: $(cat e.err)"
 "$HDB" ls inf.hdb | grep -q '^hydro/added_mass_inf' || fail "--period 0: no hydro/added_mass_inf"
 "$HDB" ls inf.hdb | grep -Eq '^hydro/(added_mass_zero|omega)' && fail "--period 0 wrote more"

@@ -222,7 +222,7 @@ static int solve_hemisphere(hk_mesh *m, const double ref[3], const double *headi
     o.nomega = NHULME;
     o.heading = heading;
     o.nheading = nb;
-    o.limits = limits;
+    o.limits = limits ? BEM_LIMITS : 0;
     memcpy(o.reference, ref, sizeof o.reference);
     hk_error err;
     int rc = bem_solve(m, &o, res, &err);
@@ -286,7 +286,7 @@ static void test_hemisphere(void)
         printf("limits: mu11(0) %.4f mu33(inf) %.4f mu11(inf) %.4f mu33(0) %.4f\n",
                rf->added_mass_zero[0] / rv, rf->added_mass_inf[14] / rv,
                rf->added_mass_inf[0] / rv, rf->added_mass_zero[14] / rv);
-        CHECK(rf->has_limits);
+        CHECK(rf->has_limits == BEM_LIMITS);
         CHECK_NEAR(rf->added_mass_zero[0] / rv, 0.5, 0.02);
         CHECK_NEAR(rf->added_mass_inf[14] / rv, 0.5, 0.02);
         CHECK_NEAR(rf->added_mass_inf[0] / rv, 0.2732, 0.02);

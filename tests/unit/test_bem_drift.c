@@ -3,13 +3,17 @@
  * exciting force and the exact mean drift, the far field (momentum)
  * against the near field (pressure integration) on the floating hemisphere
  * in deep water and a truncated cylinder in finite depth, the free body
- * against the fixed one, and the symmetry of head seas. */
+ * against the fixed one, the symmetry of head seas, and the angle count of
+ * the far-field integrals against the closed form of the integral of
+ * |sum of plane waves|^2. */
+#define _DEFAULT_SOURCE /* j0 */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "bem.h"
+#include "bem_internal.h"
 #include "bem_testmesh.h"
 #include "check.h"
 
@@ -243,8 +247,53 @@ static void test_bad_input(void)
     hk_mesh_free(m);
 }
 
+/* The trapezoidal rule over bem_far_angles(k, r) angles against
+ * int_0^2pi |sum_j a_j e^{ik x_j . e}|^2 dtheta = 2 pi sum_jl a_j a_l* J0(k |x_j - x_l|),
+ * for points spread over a disc of radius r (the farthest on its rim,
+ * where the harmonics reach highest), kr from 0.5 to 400; with a quarter
+ * of the angles the rule must fail, so the count is not generous by
+ * accident. */
+static void test_far_angles(void)
+{
+    enum { NP = 24 };
+    double x[NP][2], a[NP];
+    const double r = 150.0;
+    for (int j = 0; j < NP; j++) {
+        double t = 2.39996 * j, rad = j == 0 ? r : r * sqrt((j + 0.5) / NP);
+        x[j][0] = rad * cos(t);
+        x[j][1] = rad * sin(t);
+        a[j] = 1.0 + 0.3 * sin(3.0 * j);
+    }
+    const double krs[] = {0.5, 5.0, 40.0, 100.0, 400.0};
+    for (size_t q = 0; q < sizeof krs / sizeof *krs; q++) {
+        double k = krs[q] / r, exact = 0;
+        for (int j = 0; j < NP; j++)
+            for (int l = 0; l < NP; l++)
+                exact += a[j] * a[l] * j0(k * hypot(x[j][0] - x[l][0], x[j][1] - x[l][1]));
+        exact *= 2.0 * M_PI;
+        size_t nt = bem_far_angles(k, r);
+        double sum[2] = {0, 0};
+        for (int pass = 0; pass < 2; pass++) {
+            size_t n = pass ? nt / 4 : nt;
+            for (size_t i = 0; i < n; i++) {
+                double th = 2.0 * M_PI * (double)i / (double)n, c = cos(th), s = sin(th);
+                double complex f = 0;
+                for (int j = 0; j < NP; j++)
+                    f += a[j] * cexp(I * k * (x[j][0] * c + x[j][1] * s));
+                sum[pass] += creal(f * conj(f)) * 2.0 * M_PI / (double)n;
+            }
+        }
+        CHECK(nt % 8 == 0 && nt >= 16);
+        CHECK(fabs(sum[0] - exact) < 1e-10 * exact);
+        if (krs[q] >= 40.0)
+            CHECK(fabs(sum[1] - exact) > 1e-3 * exact);
+    }
+    CHECK(bem_far_angles(NAN, r) == 16 && bem_far_angles(0.0, r) == 16);
+}
+
 int main(void)
 {
+    test_far_angles();
     test_maccamy_fuchs();
     test_far_near();
     test_bad_input();

@@ -632,6 +632,37 @@ static void check_pair(void)
     }
     printf("whole G against Gw + 1/r + 1/r_b: max rel. difference %.2e\n", wworst);
     CHECK(wworst < 1e-12);
+    /* the _at forms with the points' depth factors: the same bits, near,
+     * among the evanescent modes and beyond them; a point a hair above the
+     * surface or below the bed is clamped as the plain forms clamp it */
+    int same = 1;
+    for (int n = 0; n < NNUH; n++) {
+        const bem_green_fd *c = ctx_of[n];
+        for (int i = 0; c && i < 7; i++) {
+            const double R = (0.2 + 2.3 * i) * H;
+            double x[3] = {R, 0.5, i == 6 ? 1e-12 * H : -0.2 * H};
+            double xi[3] = {0, 0.5, i == 5 ? -H - 1e-12 * H : -0.7 * H};
+            bem_fd_point px, pxi;
+            bem_green_fd_point(c, x[2], &px);
+            bem_green_fd_point(c, xi[2], &pxi);
+            double complex v[2], gx[2][3], gxi[2][3];
+            for (int whole = 0; whole < 2; whole++) {
+                if (whole) {
+                    bem_green_finite_whole_pair(c, x, xi, &v[0], gx[0], gxi[0]);
+                    bem_green_finite_whole_pair_at(c, x, &px, xi, &pxi, &v[1], gx[1], gxi[1]);
+                } else {
+                    bem_green_finite_pair(c, x, xi, &v[0], gx[0], gxi[0]);
+                    bem_green_finite_pair_at(c, x, &px, xi, &pxi, &v[1], gx[1], gxi[1]);
+                }
+                same &= memcmp(&v[0], &v[1], sizeof v[0]) == 0 &&
+                        memcmp(gx[0], gx[1], sizeof gx[0]) == 0 &&
+                        memcmp(gxi[0], gxi[1], sizeof gxi[0]) == 0 && isfinite(creal(v[0]));
+            }
+        }
+    }
+    printf("the forms with the points' depth factors against those without: %s\n",
+           same ? "identical" : "DIFFERENT");
+    CHECK(same);
     double out[3] = {1, 2, 0.5}, xi[3] = {0, 0, -1};
     double complex v, gx[3], gxi[3];
     if (ctx_of[0]) {

@@ -135,8 +135,8 @@ static const double rho_v = 1025 * 2.0 / 3 * M_PI; /* rho V of the unit hemisphe
 static void test_deep_bed(const hk_mesh *m)
 {
     double layer[36], q[6];
-    bem_results *deep = solve(m, INFINITY, NULL, 0, 1, NULL, NULL);
-    bem_results *fd = solve(m, 20.0, NULL, 0, 1, layer, q);
+    bem_results *deep = solve(m, INFINITY, NULL, 0, BEM_LIMITS, NULL, NULL);
+    bem_results *fd = solve(m, 20.0, NULL, 0, BEM_LIMITS, layer, q);
     if (!deep || !fd)
         goto done;
     printf("h = 20a: mu11(0) %.5f (deep %.5f), mu11(inf) %.5f (%.5f), mu33(inf) %.5f (%.5f), "
@@ -145,7 +145,7 @@ static void test_deep_bed(const hk_mesh *m)
            deep->added_mass_inf[0] / rho_v, fd->added_mass_inf[14] / rho_v,
            deep->added_mass_inf[14] / rho_v, layer[14] / rho_v,
            deep->added_mass_zero[14] / rho_v, q[2]);
-    CHECK(fd->has_limits);
+    CHECK(fd->has_limits == BEM_LIMITS);
     CHECK_NEAR(fd->added_mass_zero[0], deep->added_mass_zero[0], 1e-3);
     CHECK_NEAR(fd->added_mass_inf[0], deep->added_mass_inf[0], 1e-3);
     CHECK_NEAR(fd->added_mass_inf[14], deep->added_mass_inf[14], 1e-3);
@@ -179,9 +179,9 @@ static void test_shallow(const hk_mesh *m)
         om_low[k] = sqrt(nuh_low[k] * g / h);
         om_high[k] = sqrt(nuh_high[k] * g / h);
     }
-    bem_results *lo = solve(m, h, om_low, 3, 1, layer, q);
+    bem_results *lo = solve(m, h, om_low, 3, BEM_LIMITS, layer, q);
     bem_results *hi = solve(m, h, om_high, 3, 0, NULL, NULL);
-    bem_results *hid = solve(m, INFINITY, om_high, 3, 1, NULL, NULL);
+    bem_results *hid = solve(m, INFINITY, om_high, 3, BEM_LIMITS, NULL, NULL);
     if (!lo || !hi || !hid)
         goto done;
     double a_log = 1025 * q[2] * q[2] / (2 * M_PI * h), e11 = 0, e33 = 0, eb = 0;
@@ -224,6 +224,40 @@ done:
     bem_results_free(hid);
 }
 
+/* One limit asked for, one solved: the same numbers as with both, the
+ * other limit neither solved nor written; an unknown bit refused. */
+static void test_one_limit(const hk_mesh *m)
+{
+    bem_results *both = solve(m, 20.0, NULL, 0, BEM_LIMITS, NULL, NULL);
+    bem_results *inf = solve(m, 20.0, NULL, 0, BEM_LIMIT_INF, NULL, NULL);
+    bem_results *zero = solve(m, 20.0, NULL, 0, BEM_LIMIT_ZERO, NULL, NULL);
+    if (both && inf && zero) {
+        CHECK(inf->has_limits == BEM_LIMIT_INF && zero->has_limits == BEM_LIMIT_ZERO);
+        CHECK(inf->nfactored == inf->nsystems && zero->nfactored == zero->nsystems);
+        CHECK(both->nfactored == 2 * both->nsystems);
+        CHECK(memcmp(inf->added_mass_inf, both->added_mass_inf, sizeof inf->added_mass_inf) == 0);
+        CHECK(memcmp(zero->added_mass_zero, both->added_mass_zero,
+                     sizeof zero->added_mass_zero) == 0);
+        hdb_set *set = NULL;
+        hk_error err;
+        bem_options o;
+        bem_options_init(&o);
+        CHECK(hdb_set_new(&set, &err) == HK_OK);
+        CHECK(set && bem_put_records(set, inf, &o, NULL, &err) == HK_OK);
+        CHECK(set && hdb_set_find(set, "hydro/added_mass_inf") != NULL);
+        CHECK(set && hdb_set_find(set, "hydro/added_mass_zero") == NULL);
+        hdb_set_free(set);
+        o.limits = 4;
+        o.depth = 20.0;
+        bem_results *r = NULL;
+        CHECK(bem_solve(m, &o, &r, &err) == HK_EINVAL && strstr(err.msg, "limits = 4"));
+        bem_results_free(r);
+    }
+    bem_results_free(both);
+    bem_results_free(inf);
+    bem_results_free(zero);
+}
+
 int main(void)
 {
     test_green();
@@ -232,6 +266,7 @@ int main(void)
     if (m) {
         test_deep_bed(m);
         test_shallow(m);
+        test_one_limit(m);
     }
     hk_mesh_free(m);
     return check_summary("test_bem_limits");
