@@ -150,7 +150,8 @@ for t in 1 2; do
         awk -v t="$t" '{ hams = t == 1 ? 9.20 : 4.87; printf "%s %9.2f %9.2f\n", $0, hams / $(NF - 1), hams / $NF }'
 done
 echo "(assembly and solve: bem's own wall clock; cpu: user + system of the process, per frequency;"
-echo " the factorisations are OpenBLAS's, OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-unset: all cores})"
+echo " the factorisations are OpenBLAS's, OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-unset: all cores};"
+echo " with no more threads than symmetry classes bem solves the classes side by side, OpenBLAS in one thread each)"
 
 # HAMS=1: the HAMS tanker across the band against HAMS's results run at 10x
 # scale and rescaled by Froude's law (tests/data/wamit/hams-tanker/README.md:
