@@ -81,6 +81,14 @@ if(TARGET bem AND TARGET mesh2db AND TARGET hdb AND HK_BASH_BEM)
     "BEM=$<TARGET_FILE:bem>;MESH2DB=$<TARGET_FILE:mesh2db>;HDB=$<TARGET_FILE:hdb>;WORK=${CMAKE_CURRENT_BINARY_DIR}/work/bem_cli;OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
 endif()
 
+# bem with a .frc's external springs and dampers: the RAOs against numpy.
+if(TARGET bem AND TARGET mesh2db AND TARGET hdb AND TARGET wamit2db AND HK_BASH_BEM AND HK_PYTHON)
+  add_test(NAME tools.bem_external
+           COMMAND ${HK_BASH_BEM} ${CMAKE_CURRENT_SOURCE_DIR}/tools/bem_external.sh)
+  set_tests_properties(tools.bem_external PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
+    "BEM=$<TARGET_FILE:bem>;MESH2DB=$<TARGET_FILE:mesh2db>;HDB=$<TARGET_FILE:hdb>;WAMIT2DB=$<TARGET_FILE:wamit2db>;PYTHON=${HK_PYTHON};PYLIB=${PROJECT_SOURCE_DIR}/share/python;WORK=${CMAKE_CURRENT_BINARY_DIR}/work/bem_external;OMP_NUM_THREADS=2;OPENBLAS_NUM_THREADS=1")
+endif()
+
 # The tanker study through bem (share/validation/bem.mk) in its cheap CI=1
 # setting: the records and shapes, and hdb merge of the frequency chunks
 # against one run over the same frequencies.

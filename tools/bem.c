@@ -524,7 +524,8 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
     hk_mesh *mesh = NULL;
     bem_results *res = NULL;
     double complex *rao = NULL;
-    const double *mass = NULL, *stiff = NULL;
+    const double *mass = NULL, *stiff = NULL, *ext_stiff = NULL, *ext_damp = NULL;
+    double restoring[36];
     static const double default_heading[5] = {0, 45, 90, 135, 180};
     double *omega_default = NULL;
     int rc = hk_cli_open_input(a->in, &fp, &label, err);
@@ -554,6 +555,15 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         rc = matrix66(set, "body/mass_matrix", &mass, err);
     if (!rc)
         rc = matrix66(set, "hydro/stiffness", &stiff, err);
+    if (!rc)
+        rc = matrix66(set, "body/external_stiffness", &ext_stiff, err);
+    if (!rc)
+        rc = matrix66(set, "body/external_damping", &ext_damp, err);
+    if (!rc && stiff) { /* the moorings' or a PTO's stiffness (WAMIT .frc) with the hydrostatic */
+        for (int q = 0; q < 36; q++)
+            restoring[q] = stiff[q] + (ext_stiff ? ext_stiff[q] : 0);
+        stiff = restoring;
+    }
     if (!rc) {
         /* waves at least 8 panel radii long (2 pi g / omega^2 >= 8 r) */
         sum->omega_limit = sqrt(2 * M_PI * o.g / (8 * max_panel_radius(mesh)));
@@ -597,12 +607,13 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
     }
     if (!rc && mass && stiff && res->nw && res->nb) {
         rao = malloc(res->nb * res->nw * 6 * sizeof *rao);
-        rc = rao ? bem_rao(res, mass, stiff, rao, &sum->dropped, err)
+        rc = rao ? bem_rao(res, mass, stiff, ext_damp, rao, &sum->dropped, err)
                  : hk_fail(err, HK_ENOMEM, "out of memory for the RAOs");
         sum->rao = 1;
     }
     if (!rc && o.drift && res->nw && res->nb) { /* the free body with RAOs, else fixed */
-        rc = bem_drift(mesh, &o, res, rao ? mass : NULL, rao, err);
+        bem_motion mo = {.rao = rao, .mass = mass, .stiffness = ext_stiff, .damping = ext_damp};
+        rc = bem_drift(mesh, &o, res, rao ? &mo : NULL, err);
         sum->drift = rao ? 2 : 1;
         double big = 0;
         for (size_t q = 0; !rc && q < 6 * res->nb * res->nw; q++)

@@ -141,22 +141,35 @@ void bem_results_free(bem_results *res);
 int bem_solve(const hk_mesh *mesh, const bem_options *opt, bem_results **out, hk_error *err);
 
 /* Motion RAOs [nb][nw][6] (m/m, rad/m) from res, the rigid-body mass
- * matrix and the restoring matrix (both [6][6] about the reference point):
- * [-omega^2 (M + A) + i omega B + C] xi = X.  Modes whose row and column are
- * zero in all of M, A, B and C (a hemisphere's yaw without inertia) get 0;
- * *n_dropped (may be NULL) counts them.  rao [nb*nw*6] is the caller's. */
+ * matrix, the restoring matrix and a linear damping added to the
+ * radiation damping (all [6][6] about the reference point; damping may be
+ * NULL: none): [-omega^2 (M + A) + i omega (B + B_e) + C] xi = X.  Modes
+ * whose row and column are zero in all of them (a hemisphere's yaw without
+ * inertia) get 0; *n_dropped (may be NULL) counts them.  rao [nb*nw*6] is
+ * the caller's. */
 int bem_rao(const bem_results *res, const double mass[36], const double stiffness[36],
-            double complex *rao, int *n_dropped, hk_error *err);
+            const double damping[36], double complex *rao, int *n_dropped, hk_error *err);
+
+/* How the body moves, for its mean drift; all borrowed, [6][6] matrices
+ * about the reference point. */
+typedef struct bem_motion {
+    const double complex *rao; /* [nb][nw][6] motion RAOs (bem_rao) */
+    const double *mass;        /* rigid-body mass matrix (needed with rao) */
+    const double *stiffness;   /* external springs (moorings, a PTO), or NULL */
+    const double *damping;     /* external linear dampers, or NULL */
+} bem_motion;
 
 /* Mean drift forces of every heading and frequency of res, which bem_solve
  * made with opt->drift = 1 from mesh and opt (the same ones): near field
  * (pressure integration, all modes) into res->drift_pressure, far field
  * (momentum: surge, sway, yaw) into res->drift_momentum (both new, res's).
- * rao [nb][nw][6] (bem_rao) with mass [6][6]: the freely floating body;
- * both NULL: the body held fixed (diffraction only).  Moments about
- * opt->reference.  share/doc/bem.md, "Mean drift". */
+ * motion with its rao: the freely floating (or moored) body, the external
+ * springs and dampers those RAOs were solved with (their forces are not
+ * pressure); motion NULL or without rao: the body held fixed (diffraction
+ * only).  Moments about the mean position of opt->reference.
+ * share/doc/bem.md, "Mean drift". */
 int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
-              const double mass[36], const double complex *rao, hk_error *err);
+              const bem_motion *motion, hk_error *err);
 
 /* Adds the records of res to set, named and shaped as wamit2db writes them
  * (share/doc/schema.md): hydro/omega, hydro/heading, hydro/added_mass,

@@ -73,6 +73,14 @@ typedef struct drift_body {
     wl_segment *wl;
     size_t nwl;
     double plan_radius;        /* bem_plan_radius of the whole body, m */
+    /* hydrostatics of the wetted hull, about the reference point r0:
+     * for the second-order rotation of the buoyancy and the waterplane */
+    double volume;             /* m^3 */
+    double rb[3];              /* centre of buoyancy - r0, m */
+    double awp;                /* waterplane area, m^2 */
+    double wp1[2];             /* int (x - x0), (y - y0) over the waterplane, m^3 */
+    double wp2[3];             /* int (x - x0)^2, (y - y0)^2, (x - x0)(y - y0), m^4 */
+    double wz;                 /* the waterplane's height above r0, -z0, m */
 } drift_body;
 
 static void body_free(drift_body *b)
@@ -298,7 +306,35 @@ static int waterline(drift_body *b, const hk_mesh *whole, hk_error *err)
     return HK_OK;
 }
 
-static int body_new(const hk_mesh *mesh, const bem_options *opt, drift_body *b, hk_error *err)
+/* The hull's volume, centre of buoyancy and waterplane moments about the
+ * reference point (hk_mesh_hydrostatics gives them about the origin). */
+static int body_hydrostatics(drift_body *b, const hk_mesh *whole, const bem_options *opt,
+                             hk_error *err)
+{
+    hk_hydro_input in = {.rho = opt->rho, .g = opt->g};
+    hk_hydrostatics h;
+    int rc = hk_mesh_hydrostatics(whole, &in, &h, err);
+    if (rc)
+        return rc;
+    const double *r0 = opt->reference;
+    double A = h.awp, mx = A * h.cof[0], my = A * h.cof[1];
+    b->volume = h.volume;
+    for (int c = 0; c < 3; c++)
+        b->rb[c] = h.cob[c] - r0[c];
+    b->awp = A;
+    b->wp1[0] = mx - r0[0] * A;
+    b->wp1[1] = my - r0[1] * A;
+    b->wp2[0] = h.wp_xx - 2 * r0[0] * mx + r0[0] * r0[0] * A;
+    b->wp2[1] = h.wp_yy - 2 * r0[1] * my + r0[1] * r0[1] * A;
+    b->wp2[2] = h.wp_xy - r0[0] * my - r0[1] * mx + r0[0] * r0[1] * A;
+    b->wz = -r0[2];
+    return HK_OK;
+}
+
+/* free_body: with the hydrostatics the moving body needs (a body held
+ * fixed may stand on the sea bed, open there). */
+static int body_new(const hk_mesh *mesh, const bem_options *opt, int free_body, drift_body *b,
+                    hk_error *err)
 {
     memset(b, 0, sizeof *b);
     hk_mesh hull, whole;
@@ -321,6 +357,8 @@ static int body_new(const hk_mesh *mesh, const bem_options *opt, drift_body *b, 
         rc = neighbours(b, err);
     if (!rc)
         rc = waterline(b, &whole, err);
+    if (!rc && free_body)
+        rc = body_hydrostatics(b, &whole, opt, err);
     free(whole.v);
     free(whole.p);
     if (rc)
@@ -429,10 +467,156 @@ static void cross_c(const double complex a[3], const double complex b[3], double
     o[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* Near-field (pressure integration) mean force and moment of one heading. */
+/* v x e_z */
+static void cross_ez(const double complex v[3], double complex o[3])
+{
+    o[0] = v[1];
+    o[1] = -v[0];
+    o[2] = 0;
+}
+
+/* The relative wave elevation squared along the waterline: -1/4 rho g
+ * |zeta_r|^2 over the strip between z = 0 and zeta_r, along the panel's
+ * slope (n / |n_h|); zeta[q] is zeta_r at the middle of segment q. */
+static void waterline_term(const drift_body *b, const double complex *zeta,
+                           const double ref[3], double rho, double g, double out[6])
+{
+    for (size_t q = 0; q < b->nwl; q++) {
+        const wl_segment *w = b->wl + q;
+        const bem_panel *p = b->p + w->panel;
+        double nh = hypot(p->n[0], p->n[1]);
+        if (!(nh > 1e-3))
+            continue;
+        double r[3] = {w->x[0] - ref[0], w->x[1] - ref[1], w->x[2] - ref[2]};
+        double gn[6] = {p->n[0], p->n[1], p->n[2], r[1] * p->n[2] - r[2] * p->n[1],
+                        r[2] * p->n[0] - r[0] * p->n[2], r[0] * p->n[1] - r[1] * p->n[0]};
+        double z2 = creal(zeta[q]) * creal(zeta[q]) + cimag(zeta[q]) * cimag(zeta[q]);
+        for (int m = 0; m < 6; m++)
+            out[m] -= 0.25 * rho * g * z2 * w->len / nh * gn[m];
+    }
+}
+
+/* The rise of a waterline point x with the body: xi_3 + (alpha x r)_3. */
+static double complex waterline_rise(const double complex *xi, const double x[3],
+                                     const double ref[3])
+{
+    return xi[2] + xi[3] * (x[1] - ref[1]) - xi[4] * (x[0] - ref[0]);
+}
+
+/* The mean of the terms quadratic in the motions xi (complex amplitudes
+ * about the reference point ref) that act on the first-order pressure
+ * force and moment F1 (about the fixed point ref) and on the buoyancy:
+ *
+ *   - the rotation of F1 with the body, alpha x F1 and alpha x M1, and the
+ *     moment of F1 about the moved point, xi x F1 (moments about the mean
+ *     position of the reference point, as the far field's);
+ *   - what the second-order part H of the rotation does to the hull's
+ *     buoyancy and waterplane, less the share of that already in alpha x M1
+ *     (M1 holds the first-order moment of the buoyancy, rho g V (xi + alpha
+ *     x rb) x e_z, rotated as a whole; the buoyancy itself stays vertical):
+ *
+ *       F += -rho g int z2 dA e_z,
+ *       M += rho g V [(H rb) x e_z - alpha x ((xi + alpha x rb) x e_z)]
+ *            - rho g int z2 (w x e_z) dA,
+ *
+ *     w = (x - x0, y - y0, -z0) on the waterplane, z2 = e_z . H w its
+ *     second-order rise (share/doc/bem.md, "Near field").
+ *
+ * H is that of R = Rz(yaw) Ry(pitch) Rx(roll) (share/doc/conventions.md):
+ *
+ *     H = | -(a5^2 + a6^2)/2      a4 a5            a4 a6        |
+ *         |        0        -(a4^2 + a6^2)/2       a5 a6        |
+ *         |        0               0         -(a4^2 + a5^2)/2   |
+ *
+ * its mean with a_i a_j -> Re(a_i a_j*)/2. */
+static void motion_terms(const drift_body *b, const double complex xi[6],
+                         const double complex F1[6], double rho, double g, double out[6])
+{
+    const double complex *a = xi + 3;
+    double complex F1c[6], rot[3];
+    for (int r = 0; r < 6; r++)
+        F1c[r] = conj(F1[r]);
+    cross_c(a, F1c, rot);
+    for (int c = 0; c < 3; c++)
+        out[c] += 0.5 * creal(rot[c]);
+    cross_c(a, F1c + 3, rot);
+    for (int c = 0; c < 3; c++)
+        out[3 + c] += 0.5 * creal(rot[c]);
+    cross_c(xi, F1c, rot);
+    for (int c = 0; c < 3; c++)
+        out[3 + c] += 0.5 * creal(rot[c]);
+
+    double P[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            P[i][j] = 0.5 * creal(a[i] * conj(a[j]));
+    double H[3][3] = {{-0.5 * (P[1][1] + P[2][2]), P[0][1], P[0][2]},
+                      {0, -0.5 * (P[0][0] + P[2][2]), P[1][2]},
+                      {0, 0, -0.5 * (P[0][0] + P[1][1])}};
+    double rhog = rho * g;
+    /* the waterplane: z2(x, y) = H[2] . w */
+    double iz = H[2][0] * b->wp1[0] + H[2][1] * b->wp1[1] + H[2][2] * b->wz * b->awp;
+    double izx = H[2][0] * b->wp2[0] + H[2][1] * b->wp2[2] + H[2][2] * b->wz * b->wp1[0];
+    double izy = H[2][0] * b->wp2[2] + H[2][1] * b->wp2[1] + H[2][2] * b->wz * b->wp1[1];
+    out[2] -= rhog * iz;
+    out[3] -= rhog * izy;
+    out[4] += rhog * izx;
+    /* the buoyancy rho g V e_z, its centre moved by H */
+    double hb[3];
+    for (int i = 0; i < 3; i++)
+        hb[i] = H[i][0] * b->rb[0] + H[i][1] * b->rb[1] + H[i][2] * b->rb[2];
+    double bv = rhog * b->volume;
+    out[3] += bv * hb[1];
+    out[4] -= bv * hb[0];
+    /* less alpha x (first-order moment of the buoyancy) */
+    double complex rb[3] = {b->rb[0], b->rb[1], b->rb[2]}, arb[3], v[3], vz[3];
+    cross_c(a, rb, arb);
+    for (int c = 0; c < 3; c++)
+        v[c] = conj(xi[c] + arb[c]);
+    cross_ez(v, vz);
+    cross_c(a, vz, rot);
+    for (int c = 0; c < 3; c++)
+        out[3 + c] -= 0.5 * bv * creal(rot[c]);
+}
+
+/* The first-order pressure force and moment (about the fixed reference
+ * point) of the body moving with xi at omega: M x'' less the first-order
+ * force of the weight and of the external springs and dampers (ks, bs;
+ * NULL: none), which are not pressure.  The weight's moment is
+ * (xi + alpha x rg) x (-m g e_z), rg from the mass matrix's couplings; in
+ * its translation part m g is taken as the buoyancy bv = rho g V, as the
+ * equations of motion have it (the body in equilibrium): motion_terms
+ * takes the same moment of the buoyancy off again, and a mass a little
+ * off the mesh's displacement would leave the difference of two large
+ * terms in the yaw drift. */
+static void first_order_pressure(const double complex xi[6], const double *mass,
+                                 const double *ks, const double *bs, double om, double g,
+                                 double bv, double complex F1[6])
+{
+    for (int r = 0; r < 6; r++) {
+        F1[r] = 0;
+        for (int c = 0; c < 6; c++)
+            F1[r] += (-om * om * mass[r * 6 + c] + (ks ? ks[r * 6 + c] : 0) +
+                      I * om * (bs ? bs[r * 6 + c] : 0)) * xi[c];
+    }
+    double m = mass[0], rgc[3] = {0, 0, 0};
+    if (m > 0) {
+        rgc[0] = mass[1 * 6 + 5] / m;
+        rgc[1] = mass[2 * 6 + 3] / m;
+        rgc[2] = mass[0 * 6 + 4] / m;
+    }
+    double complex arg[3] = {xi[4] * rgc[2] - xi[5] * rgc[1], xi[5] * rgc[0] - xi[3] * rgc[2],
+                             xi[3] * rgc[1] - xi[4] * rgc[0]};
+    /* - (arg x (-m g e_z)) = m g (arg_y, -arg_x, 0) */
+    F1[3] += m * g * arg[1] + bv * xi[1];
+    F1[4] -= m * g * arg[0] + bv * xi[0];
+}
+
+/* Near-field (pressure integration) mean force and moment of one heading;
+ * xi NULL: the fixed body. zeta [nwl] is scratch. */
 static void near_field(const state *s, size_t hb, double beta, const double complex *xi,
-                       const double *mass, const double ref[3], double complex *phid,
-                       double complex *dnd, double out[6])
+                       const bem_motion *mo, const double ref[3], double complex *phid,
+                       double complex *dnd, double complex *zeta, double out[6])
 {
     const drift_body *b = s->b;
     double om = s->w.omega, rho = s->rho, g = s->w.g;
@@ -464,7 +648,7 @@ static void near_field(const state *s, size_t hb, double beta, const double comp
         for (int m = 0; m < 6; m++)
             out[m] += term * p->area * p->gn[m];
     }
-    for (size_t q = 0; q < b->nwl; q++) { /* relative wave elevation squared */
+    for (size_t q = 0; q < b->nwl; q++) { /* the relative wave elevation */
         const wl_segment *w = b->wl + q;
         const bem_panel *p = b->p + w->panel;
         double complex gd[3], gi[3];
@@ -472,53 +656,14 @@ static void near_field(const state *s, size_t hb, double beta, const double comp
         double complex phi = incident(&s->w, beta, w->x, gi) + phid[w->panel];
         for (int c = 0; c < 3; c++)
             phi += gd[c] * (w->x[c] - p->c[c]);
-        double complex zeta = -I * om / g * phi;
-        if (xi)
-            zeta -= xi[2] + xi[3] * (w->x[1] - ref[1]) - xi[4] * (w->x[0] - ref[0]);
-        double nh = hypot(p->n[0], p->n[1]);
-        if (!(nh > 1e-3))
-            continue;
-        double r[3] = {w->x[0] - ref[0], w->x[1] - ref[1], w->x[2] - ref[2]};
-        double gn[6] = {p->n[0], p->n[1], p->n[2], r[1] * p->n[2] - r[2] * p->n[1],
-                        r[2] * p->n[0] - r[0] * p->n[2], r[0] * p->n[1] - r[1] * p->n[0]};
-        double z2 = creal(zeta) * creal(zeta) + cimag(zeta) * cimag(zeta);
-        for (int m = 0; m < 6; m++)
-            out[m] -= 0.25 * rho * g * z2 * w->len / nh * gn[m];
+        zeta[q] = -I * om / g * phi - (xi ? waterline_rise(xi, w->x, ref) : 0);
     }
-    if (xi && mass) { /* rotation of the first-order force: alpha x (M x'') */
-        double complex F1[6], rot[3];
-        for (int r = 0; r < 6; r++) {
-            F1[r] = 0;
-            for (int c = 0; c < 6; c++)
-                F1[r] += -om * om * mass[r * 6 + c] * xi[c];
-            F1[r] = conj(F1[r]);
-        }
-        cross_c(xi + 3, F1, rot);
-        for (int c = 0; c < 3; c++)
-            out[c] += 0.5 * creal(rot[c]);
-        /* the pressure's first-order moment is M x'' less that of the
-         * weight, m g r_g x ez, rotated with the body: (alpha x r_g) x (-m g ez),
-         * r_g from the mass matrix's couplings */
-        double m = mass[0], rg[3] = {0, 0, 0};
-        if (m > 0) {
-            rg[0] = mass[1 * 6 + 5] / m;
-            rg[1] = mass[2 * 6 + 3] / m;
-            rg[2] = mass[0 * 6 + 4] / m;
-        }
-        double complex arg[3] = {xi[4] * rg[2] - xi[5] * rg[1], xi[5] * rg[0] - xi[3] * rg[2],
-                                 xi[3] * rg[1] - xi[4] * rg[0]};
-        double complex wg[3] = {-m * g * arg[1], m * g * arg[0], 0};
-        for (int c = 0; c < 3; c++)
-            F1[3 + c] -= conj(wg[c]);
-        cross_c(xi + 3, F1 + 3, rot);
-        for (int c = 0; c < 3; c++)
-            out[3 + c] += 0.5 * creal(rot[c]);
-        /* moments about the reference point's mean position, as the far
-         * field's: the moment of the first-order force about the moving
-         * point, xi x F1, added */
-        cross_c(xi, F1, rot);
-        for (int c = 0; c < 3; c++)
-            out[3 + c] += 0.5 * creal(rot[c]);
+    waterline_term(b, zeta, ref, rho, g, out);
+    if (xi && mo && mo->mass) {
+        double complex F1[6];
+        first_order_pressure(xi, mo->mass, mo->stiffness, mo->damping, om, g,
+                             rho * g * b->volume, F1);
+        motion_terms(b, xi, F1, rho, g, out);
     }
 }
 
@@ -620,16 +765,43 @@ static int far_field(const state *s, const double *heading, const double complex
 
 /* ---- driver ------------------------------------------------------------------------------- */
 
+int bem_drift_static(const hk_mesh *mesh, const bem_options *opt, const double xi[6],
+                     const double F1[6], double out[6], hk_error *err)
+{
+    drift_body b;
+    int rc = body_new(mesh, opt, 1, &b, err);
+    if (rc)
+        return rc;
+    double complex x[6], f[6], *zeta = malloc(b.nwl * sizeof *zeta + 1);
+    if (!zeta) {
+        body_free(&b);
+        return hk_fail(err, HK_ENOMEM, "drift: out of memory");
+    }
+    for (int j = 0; j < 6; j++) {
+        x[j] = xi[j];
+        f[j] = F1[j];
+    }
+    for (size_t q = 0; q < b.nwl; q++)
+        zeta[q] = -waterline_rise(x, b.wl[q].x, opt->reference);
+    memset(out, 0, 6 * sizeof *out);
+    waterline_term(&b, zeta, opt->reference, opt->rho, opt->g, out);
+    motion_terms(&b, x, f, opt->rho, opt->g, out);
+    free(zeta);
+    body_free(&b);
+    return HK_OK;
+}
+
 int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
-              const double mass[36], const double complex *rao, hk_error *err)
+              const bem_motion *motion, hk_error *err)
 {
     if (!res->potentials)
         return hk_fail(err, HK_EINVAL, "drift: the solution has no panel potentials (solve "
                        "with bem_options.drift = 1)");
-    if (rao && !mass)
+    const double complex *rao = motion ? motion->rao : NULL;
+    if (rao && !motion->mass)
         return hk_fail(err, HK_EINVAL, "drift: RAOs without the mass matrix");
     drift_body b;
-    int rc = body_new(mesh, opt, &b, err);
+    int rc = body_new(mesh, opt, rao != NULL, &b, err);
     if (rc)
         return rc;
     if (b.n != res->npanels * res->nsystems) {
@@ -644,8 +816,9 @@ int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
     res->drift_momentum = calloc(nb * nw * 6 + 1, sizeof(double));
     double complex *phid = malloc(n * sizeof *phid), *dnd = malloc(n * sizeof *dnd);
     double complex *dnsc = malloc(nb * n * sizeof *dnsc + 1);
+    double complex *zeta = malloc(b.nwl * sizeof *zeta + 1);
     double *Z = malloc(2 * n * sizeof *Z);
-    if (!res->drift_pressure || !res->drift_momentum || !phid || !dnd || !dnsc || !Z)
+    if (!res->drift_pressure || !res->drift_momentum || !phid || !dnd || !dnsc || !Z || !zeta)
         rc = hk_fail(err, HK_ENOMEM, "drift: out of memory");
     for (size_t iw = 0; !rc && iw < nw; iw++) {
         state s = {.b = &b, .pot = res->potentials + iw * ncol * n, .dnsc = dnsc, .nb = nb,
@@ -672,8 +845,8 @@ int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
         for (size_t hb = 0; !rc && hb < nb; hb++) {
             double *o = res->drift_pressure + (hb * nw + iw) * 6;
             near_field(&s, hb, res->heading[hb] * M_PI / 180.0,
-                       rao ? rao + (hb * nw + iw) * 6 : NULL, mass, opt->reference, phid, dnd,
-                       o);
+                       rao ? rao + (hb * nw + iw) * 6 : NULL, motion, opt->reference, phid, dnd,
+                       zeta, o);
             /* the far-field yaw moment is about the origin: move it */
             double *f = res->drift_momentum + (hb * nw + iw) * 6;
             f[5] -= opt->reference[0] * f[1] - opt->reference[1] * f[0];
@@ -689,6 +862,7 @@ int bem_drift(const hk_mesh *mesh, const bem_options *opt, bem_results *res,
     free(phid);
     free(dnd);
     free(dnsc);
+    free(zeta);
     free(Z);
     body_free(&b);
     if (rc) {

@@ -7,8 +7,10 @@
 #include "bem_internal.h"
 
 int bem_rao(const bem_results *res, const double mass[36], const double stiffness[36],
-            double complex *rao, int *n_dropped, hk_error *err)
+            const double damping[36], double complex *rao, int *n_dropped, hk_error *err)
 {
+    static const double none[36];
+    const double *be = damping ? damping : none;
     /* A mode with no inertia, no restoring and a hydrodynamic diagonal at
      * the noise level (a sphere's yaw without gyradius) makes the equations
      * singular: it is left out (RAO 0).  Entries are compared with the
@@ -20,13 +22,14 @@ int bem_rao(const bem_results *res, const double mass[36], const double stiffnes
             const double *a = res->added_mass + 36 * w, *b = res->damping + 36 * w;
             double om = res->omega[w], ref = 0;
             for (int j = 0; j < 3; j++)
-                ref = fmax(ref, cabs(-om * om * (mass[j * 7] + a[j * 7]) + I * om * b[j * 7] +
-                                     stiffness[j * 7]));
+                ref = fmax(ref, cabs(-om * om * (mass[j * 7] + a[j * 7]) +
+                                     I * om * (b[j * 7] + be[j * 7]) + stiffness[j * 7]));
             for (int j = 0; j < 6 && !any; j++) {
                 double wij = (i < 3 ? 1.0 : res->size) * (j < 3 ? 1.0 : res->size);
                 for (int t = 0; t < 2 && !any; t++) {
                     int q = t ? j * 6 + i : i * 6 + j;
-                    double z = cabs(-om * om * (mass[q] + a[q]) + I * om * b[q] + stiffness[q]);
+                    double z = cabs(-om * om * (mass[q] + a[q]) + I * om * (b[q] + be[q]) +
+                                    stiffness[q]);
                     any = z > 1e-7 * ref * wij;
                 }
             }
@@ -46,7 +49,8 @@ int bem_rao(const bem_results *res, const double mass[36], const double stiffnes
         for (int r = 0; r < nk; r++)
             for (int c = 0; c < nk; c++) {
                 int q = keep[r] * 6 + keep[c];
-                Z[r * nk + c] = -om * om * (mass[q] + a[q]) + I * om * b[q] + stiffness[q];
+                Z[r * nk + c] =
+                    -om * om * (mass[q] + a[q]) + I * om * (b[q] + be[q]) + stiffness[q];
             }
         for (size_t h = 0; h < res->nb; h++) {
             double complex X[6];

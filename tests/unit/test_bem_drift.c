@@ -3,9 +3,10 @@
  * exciting force and the exact mean drift, the far field (momentum)
  * against the near field (pressure integration) on the floating hemisphere
  * in deep water and a truncated cylinder in finite depth, the free body
- * against the fixed one, the symmetry of head seas, and the angle count of
+ * against the fixed one, the symmetry of head seas, the angle count of
  * the far-field integrals against the closed form of the integral of
- * |sum of plane waves|^2. */
+ * |sum of plane waves|^2, and the near field's hydrostatic terms of a
+ * moving body against the exact hydrostatics of a displaced ellipsoid. */
 #define _DEFAULT_SOURCE /* j0 */
 #include <math.h>
 #include <stdio.h>
@@ -51,10 +52,11 @@ static bem_results *solve(const hk_mesh *m, double depth, const double *omega, s
     double complex *rao = NULL;
     if (mass) {
         rao = malloc(nb * nw * 6 * sizeof *rao);
-        rc = bem_rao(res, mass, stiff, rao, NULL, &err);
+        rc = bem_rao(res, mass, stiff, NULL, rao, NULL, &err);
         CHECK(rc == HK_OK);
     }
-    rc = bem_drift(m, &o, res, mass, rao, &err);
+    bem_motion mo = {.rao = rao, .mass = mass};
+    rc = bem_drift(m, &o, res, mass ? &mo : NULL, &err);
     if (rc)
         fprintf(stderr, "bem_drift: %s\n", err.msg);
     CHECK(rc == HK_OK);
@@ -234,17 +236,188 @@ static void test_bad_input(void)
     bem_results *r = NULL;
     hk_error err;
     CHECK(bem_solve(m, &o, &r, &err) == HK_OK);
-    CHECK(r && bem_drift(m, &o, r, NULL, NULL, &err) == HK_EINVAL);
+    CHECK(r && bem_drift(m, &o, r, NULL, &err) == HK_EINVAL);
     CHECK(strstr(err.msg, "drift = 1") != NULL);
     bem_results_free(r);
     r = NULL;
     o.drift = 1;
     double complex rao[6] = {0};
     CHECK(bem_solve(m, &o, &r, &err) == HK_OK);
-    CHECK(r && bem_drift(m, &o, r, NULL, rao, &err) == HK_EINVAL);
+    bem_motion no_mass = {.rao = rao};
+    CHECK(r && bem_drift(m, &o, r, &no_mass, &err) == HK_EINVAL);
     CHECK(r && r->drift_pressure == NULL);
     bem_results_free(r);
     hk_mesh_free(m);
+}
+
+/* ---- the hydrostatic terms against the exact hydrostatics -------------------------------- */
+
+/* The closed ellipsoid of semi-axes ax, ay, az about the origin: nlat rings
+ * between the poles, nlon sectors (triangles at the poles), normals out. */
+static hk_mesh *ellipsoid(double ax, double ay, double az, int nlat, int nlon)
+{
+    hk_mesh *m = calloc(1, sizeof *m);
+    if (!m)
+        return NULL;
+    m->nv = 2 + (size_t)(nlat - 1) * nlon;
+    m->np = (size_t)nlat * nlon;
+    m->ulen = 1;
+    m->v = malloc(3 * m->nv * sizeof *m->v);
+    m->p = malloc(4 * m->np * sizeof *m->p);
+    if (!m->v || !m->p) {
+        hk_mesh_free(m);
+        return NULL;
+    }
+    double *v = m->v;
+    v[0] = v[1] = 0, v[2] = -az;                 /* vertex 0: the bottom pole */
+    for (int i = 1; i < nlat; i++)
+        for (int j = 0; j < nlon; j++) {
+            double t = M_PI * i / nlat, f = 2 * M_PI * j / nlon;
+            double *o = v + 3 * (1 + (size_t)(i - 1) * nlon + j);
+            o[0] = ax * sin(t) * cos(f), o[1] = ay * sin(t) * sin(f), o[2] = -az * cos(t);
+        }
+    size_t top = m->nv - 1;
+    v[3 * top] = v[3 * top + 1] = 0, v[3 * top + 2] = az;
+    int64_t *p = m->p;
+    for (int i = 0; i < nlat; i++)
+        for (int j = 0; j < nlon; j++, p += 4) {
+            int jn = (j + 1) % nlon;
+            int64_t lo = 1 + (int64_t)(i - 1) * nlon, hi = 1 + (int64_t)i * nlon;
+            if (i == 0)
+                p[0] = 0, p[1] = hi + jn, p[2] = hi + j, p[3] = -1;
+            else if (i == nlat - 1)
+                p[0] = lo + j, p[1] = lo + jn, p[2] = (int64_t)top, p[3] = -1;
+            else
+                p[0] = lo + j, p[1] = lo + jn, p[2] = hi + jn, p[3] = hi + j;
+        }
+    return m;
+}
+
+/* R = Rz(yaw) Ry(pitch) Rx(roll) (conventions.md) of the angles a[0..2]. */
+static void rotation(const double a[3], double R[9])
+{
+    double cr = cos(a[0]), sr = sin(a[0]), cp = cos(a[1]), sp = sin(a[1]);
+    double cy = cos(a[2]), sy = sin(a[2]);
+    double Rm[9] = {cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
+                    sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
+                    -sp,     cp * sr,                cp * cr};
+    memcpy(R, Rm, sizeof Rm);
+}
+
+/* The hydrostatic force and moment (about r0) on the closed body m moved
+ * rigidly by s xi about r0: rho g V e_z at the centre of buoyancy. */
+static int displaced_force(const hk_mesh *m, const double r0[3], const double xi[6], double s,
+                           double out[6])
+{
+    hk_mesh d = *m;
+    d.v = malloc(3 * m->nv * sizeof *d.v);
+    if (!d.v)
+        return HK_ENOMEM;
+    double a[3] = {s * xi[3], s * xi[4], s * xi[5]}, R[9];
+    rotation(a, R);
+    for (size_t k = 0; k < m->nv; k++) {
+        const double *x = m->v + 3 * k;
+        double r[3] = {x[0] - r0[0], x[1] - r0[1], x[2] - r0[2]};
+        for (int c = 0; c < 3; c++)
+            d.v[3 * k + c] = r0[c] + s * xi[c] + R[3 * c] * r[0] + R[3 * c + 1] * r[1] +
+                             R[3 * c + 2] * r[2];
+    }
+    hk_hydro_input in = {.rho = RHO, .g = G};
+    hk_hydrostatics h;
+    hk_error err;
+    int rc = hk_mesh_hydrostatics(&d, &in, &h, &err);
+    free(d.v);
+    if (rc)
+        return rc;
+    double B = RHO * G * h.volume;
+    double out6[6] = {0, 0, B, B * (h.cob[1] - r0[1]), -B * (h.cob[0] - r0[0]), 0};
+    memcpy(out, out6, sizeof out6);
+    return HK_OK;
+}
+
+/* A body held displaced by xi: the near field's waterline and motion terms
+ * (bem_drift_static) are the mean of the second-order hydrostatic force
+ * over a cycle, half its second derivative along xi, here by central
+ * differences of the exact hydrostatics of the displaced polyhedron.  An
+ * ellipsoid (nlon sectors) tilted and set off the origin, so that its
+ * waterline is flared and off-centre, the reference point neither on the
+ * centreline nor in the waterplane; heave, roll, pitch, yaw and their
+ * products, alone and together.  Returns the largest difference relative
+ * to the largest term (a negative number when something failed). */
+static double static_hydrostatics(int nlon, int verbose)
+{
+    hk_mesh *e = ellipsoid(6, 3, 2, 24, nlon);
+    CHECK(e != NULL);
+    if (!e)
+        return -1;
+    hk_error err;
+    double tilt[3] = {7, -5, 20};
+    CHECK(hk_mesh_rotate(e, tilt, &err) == HK_OK);
+    double shift[3] = {0.8, 0.4, 0.53};
+    hk_mesh_transform(e, 1, shift);
+    hk_mesh *wet = NULL;
+    size_t ncut = 0;
+    CHECK(hk_mesh_clip_waterline(e, &wet, &ncut, &err) == HK_OK);
+    bem_options o;
+    bem_options_init(&o);
+    o.rho = RHO;
+    o.g = G;
+    double r0[3] = {-1.1, 0.6, 0.9}, zmin = INFINITY, rmax = 0;
+    memcpy(o.reference, r0, sizeof r0);
+    for (size_t k = 0; k < e->nv; k++) {
+        const double *x = e->v + 3 * k;
+        zmin = fmin(zmin, fabs(x[2]));
+        rmax = fmax(rmax, sqrt(pow(x[0] - r0[0], 2) + pow(x[1] - r0[1], 2) + pow(x[2] - r0[2], 2)));
+    }
+    /* the differences' step: no vertex crosses the waterline (where the
+     * force of the polyhedron has a kink) */
+    double h = 3e-5;
+    CHECK(h * (1 + rmax) < 0.5 * zmin);
+    static const double motions[][6] = {
+        {0, 0, 1, 0, 0, 0},     {0, 0, 0, 1, 0, 0},         {0, 0, 0, 0, 1, 0},
+        {0, 0, 0, 0, 0, 1},     {0, 0, 0, 1, 0, 1},         {0, 0, 0, 0, 1, 1},
+        {0, 0, 0, 1, 1, 0},     {0.3, -0.2, 0.25, 0.5, -0.4, 0.7}};
+    double worst = 0;
+    for (size_t c = 0; wet && c < sizeof motions / sizeof motions[0]; c++) {
+        const double *xi = motions[c];
+        double gp[6], gm[6], g0[6], F1[6], Q[6], near[6];
+        int rc = displaced_force(e, r0, xi, h, gp) | displaced_force(e, r0, xi, -h, gm) |
+                 displaced_force(e, r0, xi, 0, g0);
+        CHECK(rc == HK_OK);
+        for (int j = 0; j < 6; j++) {
+            F1[j] = (gp[j] - gm[j]) / (2 * h);
+            Q[j] = 0.5 * (gp[j] + gm[j] - 2 * g0[j]) / (2 * h * h);
+        }
+        CHECK(bem_drift_static(wet, &o, xi, F1, near, &err) == HK_OK);
+        /* the scale: the waterplane's restoring of the motion's own size */
+        double L = 6, scale = 0;
+        for (int j = 0; j < 6; j++)
+            scale = fmax(scale, fabs(Q[j]) / (j < 3 ? 1 : L));
+        scale = fmax(scale, RHO * G * 50 * 1e-2);
+        double d = 0;
+        for (int j = 0; j < 6; j++)
+            d = fmax(d, fabs(near[j] - Q[j]) / (j < 3 ? 1 : L) / scale);
+        worst = fmax(worst, d);
+        if (verbose)
+            printf("static %zu: Q %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g\n"
+               "   near-field %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g  (%.2e)\n", c, Q[0], Q[1],
+               Q[2], Q[3], Q[4], Q[5], near[0], near[1], near[2], near[3], near[4], near[5], d);
+    }
+    hk_mesh_free(wet);
+    hk_mesh_free(e);
+    return wet ? worst : -1;
+}
+
+/* The near field's waterline integral takes zeta_r at the middle of each
+ * segment, an error of (segment / waterline length)^2 of that term: 1.2 %
+ * at 24 sectors, 0.09 % at 96; nothing else may be left. */
+static void test_static_hydrostatics(void)
+{
+    double w48 = static_hydrostatics(48, 0), w96 = static_hydrostatics(96, 1);
+    printf("held body, exact hydrostatics against the near field's terms: largest difference "
+           "%.2e (48 sectors), %.2e (96) of the largest term\n", w48, w96);
+    CHECK(w96 >= 0 && w96 < 2e-3);
+    CHECK(w48 > 3 * w96); /* falling as the square of the segment */
 }
 
 /* The trapezoidal rule over bem_far_angles(k, r) angles against
@@ -294,6 +467,7 @@ static void test_far_angles(void)
 int main(void)
 {
     test_far_angles();
+    test_static_hydrostatics();
     test_maccamy_fuchs();
     test_far_near();
     test_bad_input();
