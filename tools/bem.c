@@ -612,7 +612,8 @@ static int run(const hk_tool *tool, args *a, summary *sum, hk_error *err)
         sum->rao = 1;
     }
     if (!rc && o.drift && res->nw && res->nb) { /* the free body with RAOs, else fixed */
-        bem_motion mo = {.rao = rao, .mass = mass, .stiffness = ext_stiff, .damping = ext_damp};
+        bem_motion mo = {.rao = rao, .mass = mass, .ext_stiffness = ext_stiff,
+                         .ext_damping = ext_damp};
         rc = bem_drift(mesh, &o, res, rao ? &mo : NULL, err);
         sum->drift = rao ? 2 : 1;
         double big = 0;

@@ -141,9 +141,10 @@ void bem_results_free(bem_results *res);
 int bem_solve(const hk_mesh *mesh, const bem_options *opt, bem_results **out, hk_error *err);
 
 /* Motion RAOs [nb][nw][6] (m/m, rad/m) from res, the rigid-body mass
- * matrix, the restoring matrix and a linear damping added to the
- * radiation damping (all [6][6] about the reference point; damping may be
- * NULL: none): [-omega^2 (M + A) + i omega (B + B_e) + C] xi = X.  Modes
+ * matrix M, the whole restoring matrix C (hydrostatic and external
+ * springs, summed by the caller) and the external linear dampers B_e (all
+ * [6][6] about the reference point; damping may be NULL: none):
+ * [-omega^2 (M + A) + i omega (B + B_e) + C] xi = X.  Modes
  * whose row and column are zero in all of them (a hemisphere's yaw without
  * inertia) get 0; *n_dropped (may be NULL) counts them.  rao [nb*nw*6] is
  * the caller's. */
@@ -155,8 +156,8 @@ int bem_rao(const bem_results *res, const double mass[36], const double stiffnes
 typedef struct bem_motion {
     const double complex *rao; /* [nb][nw][6] motion RAOs (bem_rao) */
     const double *mass;        /* rigid-body mass matrix (needed with rao) */
-    const double *stiffness;   /* external springs (moorings, a PTO), or NULL */
-    const double *damping;     /* external linear dampers, or NULL */
+    const double *ext_stiffness; /* external springs (moorings, a PTO), or NULL */
+    const double *ext_damping;   /* external linear dampers, or NULL */
 } bem_motion;
 
 /* Mean drift forces of every heading and frequency of res, which bem_solve

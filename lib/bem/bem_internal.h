@@ -70,15 +70,16 @@ double bem_plan_radius(const bem_panel *p, size_t n);
 size_t bem_far_angles(double k, double r);
 
 /* The hydrostatic part of the near-field drift (drift.c) for a body held
- * at the real displacement amplitudes xi (about opt->reference) by outside
- * forces, F1 the first-order pressure force and moment that displacement
- * gives (about the fixed reference point): the waterline term with the
- * body's rise alone and the terms of the motions, as for a body in waves.
- * That is the mean over a cycle of xi cos(omega t) as omega -> 0: half the
- * second-order part of the exact hydrostatic force of the displaced hull,
+ * at the displacement amplitudes xi (about opt->reference; the body moves
+ * as Re(xi e^{i omega t}), omega -> 0) by outside forces, F1 the
+ * first-order pressure force and moment that displacement gives (about
+ * the fixed reference point): the waterline term with the body's rise
+ * alone and the terms of the motions, as for a body in waves.  For a real
+ * xi that is half the second-order part of the exact hydrostatic force of
+ * the hull displaced by xi; for xi = a + i b the sum of those of a and b,
  * which test_bem_drift compares it with.  mesh: the wetted hull. */
-int bem_drift_static(const hk_mesh *mesh, const bem_options *opt, const double xi[6],
-                     const double F1[6], double out[6], hk_error *err);
+int bem_drift_static(const hk_mesh *mesh, const bem_options *opt, const double complex xi[6],
+                     const double complex F1[6], double out[6], hk_error *err);
 
 /* Splits mesh into the hull (panels not lying in z = 0: hull->p is new,
  * the caller's; hull->v is mesh->v, borrowed) and the panels lying in

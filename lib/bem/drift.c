@@ -9,9 +9,10 @@
  *   the propagating mode Z(z) e^{ik(x cos t + y sin t)};
  * - near field (direct pressure integration, Pinkster): the velocity
  *   squared over the mean wetted surface, the relative wave elevation
- *   squared along the waterline, the motion times pressure gradient and the
- *   rotation of the first-order force; moments about the mean position of
- *   the reference point.
+ *   squared along the waterline, the motion times pressure gradient, the
+ *   rotation of the first-order pressure force and what the second-order
+ *   part of the rotation does to the buoyancy and the waterplane; moments
+ *   about the mean position of the reference point.
  *
  * The panels' tangential velocity comes from a least-squares fit of the
  * potential over each panel's neighbours (panels whose centroids are within
@@ -79,7 +80,6 @@ typedef struct drift_body {
     double rb[3];              /* centre of buoyancy - r0, m */
     double awp;                /* waterplane area, m^2 */
     double wp1[2];             /* int (x - x0), (y - y0) over the waterplane, m^3 */
-    double wp2[3];             /* int (x - x0)^2, (y - y0)^2, (x - x0)(y - y0), m^4 */
     double wz;                 /* the waterplane's height above r0, -z0, m */
 } drift_body;
 
@@ -315,7 +315,7 @@ static int body_hydrostatics(drift_body *b, const hk_mesh *whole, const bem_opti
     hk_hydrostatics h;
     int rc = hk_mesh_hydrostatics(whole, &in, &h, err);
     if (rc)
-        return rc;
+        return hk_fail_prefix(err, rc, "drift: the moving body's hydrostatics");
     const double *r0 = opt->reference;
     double A = h.awp, mx = A * h.cof[0], my = A * h.cof[1];
     b->volume = h.volume;
@@ -324,9 +324,6 @@ static int body_hydrostatics(drift_body *b, const hk_mesh *whole, const bem_opti
     b->awp = A;
     b->wp1[0] = mx - r0[0] * A;
     b->wp1[1] = my - r0[1] * A;
-    b->wp2[0] = h.wp_xx - 2 * r0[0] * mx + r0[0] * r0[0] * A;
-    b->wp2[1] = h.wp_yy - 2 * r0[1] * my + r0[1] * r0[1] * A;
-    b->wp2[2] = h.wp_xy - r0[0] * my - r0[1] * mx + r0[0] * r0[1] * A;
     b->wz = -r0[2];
     return HK_OK;
 }
@@ -554,13 +551,12 @@ static void motion_terms(const drift_body *b, const double complex xi[6],
                       {0, -0.5 * (P[0][0] + P[2][2]), P[1][2]},
                       {0, 0, -0.5 * (P[0][0] + P[1][1])}};
     double rhog = rho * g;
-    /* the waterplane: z2(x, y) = H[2] . w */
-    double iz = H[2][0] * b->wp1[0] + H[2][1] * b->wp1[1] + H[2][2] * b->wz * b->awp;
-    double izx = H[2][0] * b->wp2[0] + H[2][1] * b->wp2[2] + H[2][2] * b->wz * b->wp1[0];
-    double izy = H[2][0] * b->wp2[2] + H[2][1] * b->wp2[1] + H[2][2] * b->wz * b->wp1[1];
-    out[2] -= rhog * iz;
-    out[3] -= rhog * izy;
-    out[4] += rhog * izx;
+    /* the waterplane's second-order rise z2 = H[2] . w: with H's last row
+     * (0, 0, H33) the same over the waterplane, H33 times its height wz */
+    double z2 = H[2][2] * b->wz;
+    out[2] -= rhog * z2 * b->awp;
+    out[3] -= rhog * z2 * b->wp1[1];
+    out[4] += rhog * z2 * b->wp1[0];
     /* the buoyancy rho g V e_z, its centre moved by H */
     double hb[3];
     for (int i = 0; i < 3; i++)
@@ -580,15 +576,16 @@ static void motion_terms(const drift_body *b, const double complex xi[6],
 }
 
 /* The first-order pressure force and moment (about the fixed reference
- * point) of the body moving with xi at omega: M x'' less the first-order
- * force of the weight and of the external springs and dampers (ks, bs;
- * NULL: none), which are not pressure.  The weight's moment is
- * (xi + alpha x rg) x (-m g e_z), rg from the mass matrix's couplings; in
- * its translation part m g is taken as the buoyancy bv = rho g V, as the
- * equations of motion have it (the body in equilibrium): motion_terms
- * takes the same moment of the buoyancy off again, and a mass a little
- * off the mesh's displacement would leave the difference of two large
- * terms in the yaw drift. */
+ * point) of the body moving with xi at omega, from its equations of
+ * motion: M x'' less the first-order force of the weight and of the
+ * external springs and dampers (ks, bs; NULL: none), which are not
+ * pressure.  Those equations (the restoring matrix WAMIT's way, without
+ * couplings of translation to roll and pitch) take moments about the
+ * reference point moving with the body: the weight's is
+ * (alpha x rg) x (-m g e_z), rg from the mass matrix's couplings, and the
+ * pressure's about the fixed point adds xi x (bv e_z), the buoyancy
+ * bv = rho g V moved with the body, whatever m is.  motion_terms takes the
+ * same moment off again (the buoyancy stays vertical). */
 static void first_order_pressure(const double complex xi[6], const double *mass,
                                  const double *ks, const double *bs, double om, double g,
                                  double bv, double complex F1[6])
@@ -661,7 +658,7 @@ static void near_field(const state *s, size_t hb, double beta, const double comp
     waterline_term(b, zeta, ref, rho, g, out);
     if (xi && mo && mo->mass) {
         double complex F1[6];
-        first_order_pressure(xi, mo->mass, mo->stiffness, mo->damping, om, g,
+        first_order_pressure(xi, mo->mass, mo->ext_stiffness, mo->ext_damping, om, g,
                              rho * g * b->volume, F1);
         motion_terms(b, xi, F1, rho, g, out);
     }
@@ -765,27 +762,23 @@ static int far_field(const state *s, const double *heading, const double complex
 
 /* ---- driver ------------------------------------------------------------------------------- */
 
-int bem_drift_static(const hk_mesh *mesh, const bem_options *opt, const double xi[6],
-                     const double F1[6], double out[6], hk_error *err)
+int bem_drift_static(const hk_mesh *mesh, const bem_options *opt, const double complex xi[6],
+                     const double complex F1[6], double out[6], hk_error *err)
 {
     drift_body b;
     int rc = body_new(mesh, opt, 1, &b, err);
     if (rc)
         return rc;
-    double complex x[6], f[6], *zeta = malloc(b.nwl * sizeof *zeta + 1);
+    double complex *zeta = malloc(b.nwl * sizeof *zeta + 1);
     if (!zeta) {
         body_free(&b);
         return hk_fail(err, HK_ENOMEM, "drift: out of memory");
     }
-    for (int j = 0; j < 6; j++) {
-        x[j] = xi[j];
-        f[j] = F1[j];
-    }
     for (size_t q = 0; q < b.nwl; q++)
-        zeta[q] = -waterline_rise(x, b.wl[q].x, opt->reference);
+        zeta[q] = -waterline_rise(xi, b.wl[q].x, opt->reference);
     memset(out, 0, 6 * sizeof *out);
     waterline_term(&b, zeta, opt->reference, opt->rho, opt->g, out);
-    motion_terms(&b, x, f, opt->rho, opt->g, out);
+    motion_terms(&b, xi, F1, opt->rho, opt->g, out);
     free(zeta);
     body_free(&b);
     return HK_OK;

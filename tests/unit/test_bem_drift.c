@@ -24,23 +24,31 @@
 
 static const double RHO = 1025.0, G = 9.81;
 
+/* The options of every solve here: the frequencies and headings given, no
+ * limits, the panel potentials kept for the drift. */
+static void drift_options(bem_options *o, double depth, const double *omega, size_t nw,
+                          const double *heading, size_t nb)
+{
+    bem_options_init(o);
+    o->rho = RHO;
+    o->g = G;
+    o->depth = depth;
+    o->omega = omega;
+    o->nomega = nw;
+    o->heading = heading;
+    o->nheading = nb;
+    o->limits = 0;
+    o->lid = BEM_LID_AUTO;
+    o->drift = 1;
+}
+
 /* Solves and computes the drift (mass and rao NULL: fixed body). */
 static bem_results *solve(const hk_mesh *m, double depth, const double *omega, size_t nw,
                           const double *heading, size_t nb, const double mass[36],
                           const double stiff[36], double complex **rao_out)
 {
     bem_options o;
-    bem_options_init(&o);
-    o.rho = RHO;
-    o.g = G;
-    o.depth = depth;
-    o.omega = omega;
-    o.nomega = nw;
-    o.heading = heading;
-    o.nheading = nb;
-    o.limits = 0;
-    o.lid = BEM_LID_AUTO;
-    o.drift = 1;
+    drift_options(&o, depth, omega, nw, heading, nb);
     hk_error err;
     bem_results *res = NULL;
     int rc = bem_solve(m, &o, &res, &err);
@@ -65,6 +73,24 @@ static bem_results *solve(const hk_mesh *m, double depth, const double *omega, s
     else
         free(rao);
     return res;
+}
+
+/* The floating hemisphere of radius 1: its mass matrix and restoring
+ * matrix, centre of gravity 0.3 m below the waterplane, radii of gyration
+ * 0.35 m (the origin is the reference point). */
+static void hemisphere_mass(double M[36], double C[36])
+{
+    double V = 2.0 / 3 * M_PI, mass = RHO * V, zg = -0.3, kg = 0.35;
+    memset(M, 0, 36 * sizeof *M);
+    memset(C, 0, 36 * sizeof *C);
+    for (int i = 0; i < 3; i++)
+        M[i * 7] = mass;
+    M[0 * 6 + 4] = M[4 * 6 + 0] = mass * zg;
+    M[1 * 6 + 3] = M[3 * 6 + 1] = -mass * zg;
+    M[21] = M[28] = mass * (kg * kg + zg * zg);
+    M[35] = mass * kg * kg;
+    C[14] = RHO * G * M_PI;
+    C[21] = C[28] = RHO * G * (M_PI / 4 - V * 3.0 / 8) - mass * G * zg;
 }
 
 /* MacCamy-Fuchs: a = 1, h = 1.2, ka = 0.5 and 1; |Fx| / (rho g a h) and the
@@ -127,18 +153,8 @@ static void test_far_near(void)
     CHECK(m != NULL);
     if (!m)
         return;
-    /* floating freely: centre of gravity 0.3 m below the waterplane, radii
-     * of gyration 0.35 m (the origin is the reference point) */
-    double a = 1, V = 2.0 / 3 * M_PI, mass = RHO * V, zg = -0.3, kg = 0.35;
-    double M[36] = {0}, C[36] = {0};
-    for (int i = 0; i < 3; i++)
-        M[i * 7] = mass;
-    M[0 * 6 + 4] = M[4 * 6 + 0] = mass * zg;
-    M[1 * 6 + 3] = M[3 * 6 + 1] = -mass * zg;
-    M[21] = M[28] = mass * (kg * kg + zg * zg);
-    M[35] = mass * kg * kg;
-    C[14] = RHO * G * M_PI * a * a;
-    C[21] = C[28] = RHO * G * (M_PI / 4 - V * 3.0 / 8) - mass * G * zg;
+    double V = 2.0 / 3 * M_PI, zg = -0.3, M[36], C[36];
+    hemisphere_mass(M, C);
     bem_results *fixed = solve(m, INFINITY, omega, 2, heading, 2, NULL, NULL, NULL);
     bem_results *fr = solve(m, INFINITY, omega, 2, heading, 2, M, C, NULL);
     if (fixed && fr) {
@@ -250,6 +266,96 @@ static void test_bad_input(void)
     hk_mesh_free(m);
 }
 
+/* The drift of a body with external springs and dampers, whose forces are
+ * not pressure.  Springs: rotational springs k in roll and pitch at one
+ * frequency move the body as inertia lighter by k / omega^2 does (the
+ * rotational inertia enters nothing else), so the two drifts must agree;
+ * counting the springs' force as pressure must change it.  Dampers in
+ * heave and pitch near the heave resonance: the near field against the
+ * far field (which needs only the motions) within the tolerance of the
+ * free body without them, and further apart when the dampers' force is
+ * counted as pressure. */
+static void test_external_forces(void)
+{
+    hk_mesh *m = bem_test_hemisphere(8, 8);
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    double M[36], C[36], om = sqrt(1.0 * G), heading[2] = {0, 30}, s = RHO * G;
+    hemisphere_mass(M, C);
+    bem_results *r = solve(m, INFINITY, &om, 1, heading, 2, NULL, NULL, NULL);
+    bem_options o;
+    drift_options(&o, INFINITY, &om, 1, heading, 2);
+    double complex rao_a[12], rao_b[12];
+    double Ks[36] = {0}, Ct[36], Ml[36], da[12] = {0}, db[12] = {0}, dc[12] = {0};
+    Ks[21] = 0.4 * C[21];
+    Ks[28] = 0.7 * C[28];
+    memcpy(Ml, M, sizeof Ml);
+    for (int q = 0; q < 36; q++)
+        Ct[q] = C[q] + Ks[q];
+    Ml[21] -= Ks[21] / (om * om);
+    Ml[28] -= Ks[28] / (om * om);
+    hk_error err;
+    int ok = r && bem_rao(r, M, Ct, NULL, rao_a, NULL, &err) == HK_OK &&
+             bem_rao(r, Ml, C, NULL, rao_b, NULL, &err) == HK_OK;
+    bem_motion springs = {.rao = rao_a, .mass = M, .ext_stiffness = Ks};
+    bem_motion lighter = {.rao = rao_b, .mass = Ml};
+    bem_motion as_pressure = {.rao = rao_a, .mass = M};
+    ok = ok && bem_drift(m, &o, r, &springs, &err) == HK_OK;
+    if (ok)
+        memcpy(da, r->drift_pressure, sizeof da);
+    ok = ok && bem_drift(m, &o, r, &lighter, &err) == HK_OK;
+    if (ok)
+        memcpy(db, r->drift_pressure, sizeof db);
+    ok = ok && bem_drift(m, &o, r, &as_pressure, &err) == HK_OK;
+    if (ok)
+        memcpy(dc, r->drift_pressure, sizeof dc);
+    CHECK(ok);
+    double big = 0, dsame = 0, dwrong = 0, drao = 0;
+    for (int q = 0; ok && q < 12; q++) { /* a = 1 m: moments as they are */
+        big = fmax(big, fabs(db[q]));
+        drao = fmax(drao, cabs(rao_a[q] - rao_b[q]));
+    }
+    for (int q = 0; ok && q < 12; q++) {
+        dsame = fmax(dsame, fabs(da[q] - db[q]) / big);
+        dwrong = fmax(dwrong, fabs(dc[q] - db[q]) / big);
+    }
+    printf("rotational springs against lighter inertia: RAOs %.1e, drift %.1e of the largest "
+           "(%.1e with the springs' force as pressure)\n", drao, dsame, dwrong);
+    CHECK(ok && drao < 1e-12 && dsame < 1e-10);
+    CHECK(ok && dwrong > 1e-2);
+
+    /* dampers in heave and pitch, head seas, Ka = 1 and 1.2 */
+    bem_results_free(r);
+    double oms[2] = {sqrt(1.0 * G), sqrt(1.2 * G)}, Bs[36] = {0};
+    r = solve(m, INFINITY, oms, 2, heading, 1, NULL, NULL, NULL);
+    drift_options(&o, INFINITY, oms, 2, heading, 1);
+    Bs[14] = 0.5 * RHO * M_PI * sqrt(G); /* of the order of the heave radiation damping */
+    Bs[28] = 0.2 * Bs[14];
+    double complex rao[12];
+    ok = r && bem_rao(r, M, C, Bs, rao, NULL, &err) == HK_OK;
+    bem_motion damped = {.rao = rao, .mass = M, .ext_damping = Bs};
+    bem_motion damped_as_pressure = {.rao = rao, .mass = M};
+    double near[12] = {0}, dfar = 0, dfar_wrong = 0;
+    ok = ok && bem_drift(m, &o, r, &damped, &err) == HK_OK;
+    if (ok) {
+        memcpy(near, r->drift_pressure, sizeof near);
+        dfar = far_near(r, 0, 0.02 * s);
+    }
+    ok = ok && bem_drift(m, &o, r, &damped_as_pressure, &err) == HK_OK;
+    if (ok)
+        dfar_wrong = far_near(r, 0, 0.02 * s);
+    CHECK(ok);
+    printf("hemisphere with dampers, head seas, Ka 1 and 1.2: surge drift near %.4f %.4f far "
+           "%.4f %.4f; far against near %.2f %% (%.2f %% with the dampers' force as pressure)\n",
+           near[0] / s, near[6] / s, r ? r->drift_momentum[0] / s : 0,
+           r ? r->drift_momentum[6] / s : 0, 100 * dfar, 100 * dfar_wrong);
+    CHECK(ok && dfar < 0.03);
+    CHECK(ok && dfar_wrong > 2 * dfar);
+    bem_results_free(r);
+    hk_mesh_free(m);
+}
+
 /* ---- the hydrostatic terms against the exact hydrostatics -------------------------------- */
 
 /* The closed ellipsoid of semi-axes ax, ay, az about the origin: nlat rings
@@ -337,13 +443,15 @@ static int displaced_force(const hk_mesh *m, const double r0[3], const double xi
 
 /* A body held displaced by xi: the near field's waterline and motion terms
  * (bem_drift_static) are the mean of the second-order hydrostatic force
- * over a cycle, half its second derivative along xi, here by central
- * differences of the exact hydrostatics of the displaced polyhedron.  An
- * ellipsoid (nlon sectors) tilted and set off the origin, so that its
- * waterline is flared and off-centre, the reference point neither on the
- * centreline nor in the waterplane; heave, roll, pitch, yaw and their
- * products, alone and together.  Returns the largest difference relative
- * to the largest term (a negative number when something failed). */
+ * over a cycle of xi cos(omega t): half the second-order part of the force,
+ * a quarter of its second derivative along xi, here by central differences
+ * of the exact hydrostatics of the displaced polyhedron.  An ellipsoid
+ * (nlon sectors) tilted and set off the origin, so that its waterline is
+ * flared and off-centre, the reference point neither on the centreline nor
+ * in the waterplane; heave, roll, pitch, yaw and their products, alone and
+ * together.  A complex amplitude a + i b (phases apart) must give the sum
+ * of a's and b's, to round-off.  Returns the largest difference from the
+ * exact force relative to the largest term, -1 when something failed. */
 static double static_hydrostatics(int nlon, int verbose)
 {
     hk_mesh *e = ellipsoid(6, 3, 2, 24, nlon);
@@ -357,60 +465,88 @@ static double static_hydrostatics(int nlon, int verbose)
     hk_mesh_transform(e, 1, shift);
     hk_mesh *wet = NULL;
     size_t ncut = 0;
-    CHECK(hk_mesh_clip_waterline(e, &wet, &ncut, &err) == HK_OK);
+    int ok = hk_mesh_clip_waterline(e, &wet, &ncut, &err) == HK_OK;
+    CHECK(ok);
     bem_options o;
     bem_options_init(&o);
     o.rho = RHO;
     o.g = G;
-    double r0[3] = {-1.1, 0.6, 0.9}, zmin = INFINITY, rmax = 0;
+    double r0[3] = {-1.1, 0.6, 0.9}, zgap = INFINITY, rmax = 0;
     memcpy(o.reference, r0, sizeof r0);
-    for (size_t k = 0; k < e->nv; k++) {
+    for (size_t k = 0; k < e->nv; k++) { /* the vertices' distance from z = 0 and from r0 */
         const double *x = e->v + 3 * k;
-        zmin = fmin(zmin, fabs(x[2]));
+        zgap = fmin(zgap, fabs(x[2]));
         rmax = fmax(rmax, sqrt(pow(x[0] - r0[0], 2) + pow(x[1] - r0[1], 2) + pow(x[2] - r0[2], 2)));
     }
-    /* the differences' step: no vertex crosses the waterline (where the
-     * force of the polyhedron has a kink) */
-    double h = 3e-5;
-    CHECK(h * (1 + rmax) < 0.5 * zmin);
     static const double motions[][6] = {
         {0, 0, 1, 0, 0, 0},     {0, 0, 0, 1, 0, 0},         {0, 0, 0, 0, 1, 0},
         {0, 0, 0, 0, 0, 1},     {0, 0, 0, 1, 0, 1},         {0, 0, 0, 0, 1, 1},
         {0, 0, 0, 1, 1, 0},     {0.3, -0.2, 0.25, 0.5, -0.4, 0.7}};
-    double worst = 0;
-    for (size_t c = 0; wet && c < sizeof motions / sizeof motions[0]; c++) {
+    enum { NM = sizeof motions / sizeof motions[0] };
+    double worst = 0, h = 3e-5, scale = RHO * G * 50 * 1e-2, L = 6, near[NM][6];
+    double complex F1[NM][6];
+    for (size_t c = 0; ok && c < NM; c++) {
         const double *xi = motions[c];
-        double gp[6], gm[6], g0[6], F1[6], Q[6], near[6];
+        /* the differences' step: no vertex crosses the waterline, where
+         * the force of the polyhedron has a kink */
+        double disp = h * (hypot(hypot(xi[0], xi[1]), xi[2]) +
+                           hypot(hypot(xi[3], xi[4]), xi[5]) * rmax);
+        CHECK(disp < 0.5 * zgap);
+        double gp[6], gm[6], g0[6], Q[6];
         int rc = displaced_force(e, r0, xi, h, gp) | displaced_force(e, r0, xi, -h, gm) |
                  displaced_force(e, r0, xi, 0, g0);
-        CHECK(rc == HK_OK);
+        double complex x[6];
         for (int j = 0; j < 6; j++) {
-            F1[j] = (gp[j] - gm[j]) / (2 * h);
+            x[j] = xi[j];
+            F1[c][j] = (gp[j] - gm[j]) / (2 * h);
             Q[j] = 0.5 * (gp[j] + gm[j] - 2 * g0[j]) / (2 * h * h);
         }
-        CHECK(bem_drift_static(wet, &o, xi, F1, near, &err) == HK_OK);
-        /* the scale: the waterplane's restoring of the motion's own size */
-        double L = 6, scale = 0;
+        if (!rc)
+            rc = bem_drift_static(wet, &o, x, F1[c], near[c], &err);
+        CHECK(rc == HK_OK);
+        if (rc) {
+            ok = 0;
+            break;
+        }
+        /* the scale: the largest term, moments over the half length */
         for (int j = 0; j < 6; j++)
             scale = fmax(scale, fabs(Q[j]) / (j < 3 ? 1 : L));
-        scale = fmax(scale, RHO * G * 50 * 1e-2);
         double d = 0;
         for (int j = 0; j < 6; j++)
-            d = fmax(d, fabs(near[j] - Q[j]) / (j < 3 ? 1 : L) / scale);
+            d = fmax(d, fabs(near[c][j] - Q[j]) / (j < 3 ? 1 : L) / scale);
         worst = fmax(worst, d);
         if (verbose)
             printf("static %zu: Q %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g\n"
-               "   near-field %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g  (%.2e)\n", c, Q[0], Q[1],
-               Q[2], Q[3], Q[4], Q[5], near[0], near[1], near[2], near[3], near[4], near[5], d);
+                   "   near-field %10.4g %10.4g %10.4g %10.4g %10.4g %10.4g  (%.2e)\n", c, Q[0],
+                   Q[1], Q[2], Q[3], Q[4], Q[5], near[c][0], near[c][1], near[c][2], near[c][3],
+                   near[c][4], near[c][5], d);
     }
+    /* a + i b against a and b: the means of products, Re(a b*) / 2 */
+    double dc = 0;
+    for (size_t c = 1; ok && c < NM; c++) {
+        double complex x[6], f[6];
+        double both[6];
+        for (int j = 0; j < 6; j++) {
+            x[j] = motions[c][j] + I * motions[c - 1][j];
+            f[j] = F1[c][j] + I * F1[c - 1][j];
+        }
+        ok = bem_drift_static(wet, &o, x, f, both, &err) == HK_OK;
+        CHECK(ok);
+        for (int j = 0; ok && j < 6; j++)
+            dc = fmax(dc, fabs(both[j] - near[c][j] - near[c - 1][j]) / (j < 3 ? 1 : L) / scale);
+    }
+    if (verbose)
+        printf("complex amplitudes against their parts: %.1e of the largest term\n", dc);
+    CHECK(dc < 1e-12);
     hk_mesh_free(wet);
     hk_mesh_free(e);
-    return wet ? worst : -1;
+    return ok ? worst : -1;
 }
 
 /* The near field's waterline integral takes zeta_r at the middle of each
  * segment, an error of (segment / waterline length)^2 of that term: 1.2 %
- * at 24 sectors, 0.09 % at 96; nothing else may be left. */
+ * of the largest term at 24 sectors, 0.09 % at 96; nothing else may be
+ * left. */
 static void test_static_hydrostatics(void)
 {
     double w48 = static_hydrostatics(48, 0), w96 = static_hydrostatics(96, 1);
@@ -470,6 +606,7 @@ int main(void)
     test_static_hydrostatics();
     test_maccamy_fuchs();
     test_far_near();
+    test_external_forces();
     test_bad_input();
     return check_summary("test_bem_drift");
 }
