@@ -464,6 +464,17 @@ static void cross_c(const double complex a[3], const double complex b[3], double
     o[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+/* out[0..2] += scale Re(a x b*) / 2: the mean of a cross product of two
+ * harmonic vectors. */
+static void add_mean_cross(const double complex a[3], const double complex b[3], double scale,
+                           double out[3])
+{
+    double complex bc[3] = {conj(b[0]), conj(b[1]), conj(b[2])}, o[3];
+    cross_c(a, bc, o);
+    for (int c = 0; c < 3; c++)
+        out[c] += 0.5 * scale * creal(o[c]);
+}
+
 /* v x e_z */
 static void cross_ez(const double complex v[3], double complex o[3])
 {
@@ -530,18 +541,9 @@ static void motion_terms(const drift_body *b, const double complex xi[6],
                          const double complex F1[6], double rho, double g, double out[6])
 {
     const double complex *a = xi + 3;
-    double complex F1c[6], rot[3];
-    for (int r = 0; r < 6; r++)
-        F1c[r] = conj(F1[r]);
-    cross_c(a, F1c, rot);
-    for (int c = 0; c < 3; c++)
-        out[c] += 0.5 * creal(rot[c]);
-    cross_c(a, F1c + 3, rot);
-    for (int c = 0; c < 3; c++)
-        out[3 + c] += 0.5 * creal(rot[c]);
-    cross_c(xi, F1c, rot);
-    for (int c = 0; c < 3; c++)
-        out[3 + c] += 0.5 * creal(rot[c]);
+    add_mean_cross(a, F1, 1, out);
+    add_mean_cross(a, F1 + 3, 1, out + 3);
+    add_mean_cross(xi, F1, 1, out + 3);
 
     double P[3][3];
     for (int i = 0; i < 3; i++)
@@ -568,11 +570,9 @@ static void motion_terms(const drift_body *b, const double complex xi[6],
     double complex rb[3] = {b->rb[0], b->rb[1], b->rb[2]}, arb[3], v[3], vz[3];
     cross_c(a, rb, arb);
     for (int c = 0; c < 3; c++)
-        v[c] = conj(xi[c] + arb[c]);
+        v[c] = xi[c] + arb[c];
     cross_ez(v, vz);
-    cross_c(a, vz, rot);
-    for (int c = 0; c < 3; c++)
-        out[3 + c] -= 0.5 * bv * creal(rot[c]);
+    add_mean_cross(a, vz, -bv, out + 3);
 }
 
 /* The first-order pressure force and moment (about the fixed reference

@@ -6,6 +6,15 @@
 
 #include "bem_internal.h"
 
+/* Entry q of the equations of motion's matrix at omega: added mass a,
+ * radiation damping b, external damping be. */
+static double complex motion_matrix(double om, const double *mass, const double *a,
+                                    const double *b, const double *be, const double *stiffness,
+                                    int q)
+{
+    return -om * om * (mass[q] + a[q]) + I * om * (b[q] + be[q]) + stiffness[q];
+}
+
 int bem_rao(const bem_results *res, const double mass[36], const double stiffness[36],
             const double damping[36], double complex *rao, int *n_dropped, hk_error *err)
 {
@@ -22,14 +31,12 @@ int bem_rao(const bem_results *res, const double mass[36], const double stiffnes
             const double *a = res->added_mass + 36 * w, *b = res->damping + 36 * w;
             double om = res->omega[w], ref = 0;
             for (int j = 0; j < 3; j++)
-                ref = fmax(ref, cabs(-om * om * (mass[j * 7] + a[j * 7]) +
-                                     I * om * (b[j * 7] + be[j * 7]) + stiffness[j * 7]));
+                ref = fmax(ref, cabs(motion_matrix(om, mass, a, b, be, stiffness, j * 7)));
             for (int j = 0; j < 6 && !any; j++) {
                 double wij = (i < 3 ? 1.0 : res->size) * (j < 3 ? 1.0 : res->size);
                 for (int t = 0; t < 2 && !any; t++) {
                     int q = t ? j * 6 + i : i * 6 + j;
-                    double z = cabs(-om * om * (mass[q] + a[q]) + I * om * (b[q] + be[q]) +
-                                    stiffness[q]);
+                    double z = cabs(motion_matrix(om, mass, a, b, be, stiffness, q));
                     any = z > 1e-7 * ref * wij;
                 }
             }
@@ -48,9 +55,8 @@ int bem_rao(const bem_results *res, const double mass[36], const double stiffnes
         double complex Z[36];
         for (int r = 0; r < nk; r++)
             for (int c = 0; c < nk; c++) {
-                int q = keep[r] * 6 + keep[c];
                 Z[r * nk + c] =
-                    -om * om * (mass[q] + a[q]) + I * om * (b[q] + be[q]) + stiffness[q];
+                    motion_matrix(om, mass, a, b, be, stiffness, keep[r] * 6 + keep[c]);
             }
         for (size_t h = 0; h < res->nb; h++) {
             double complex X[6];

@@ -275,6 +275,17 @@ static void test_bad_input(void)
  * far field (which needs only the motions) within the tolerance of the
  * free body without them, and further apart when the dampers' force is
  * counted as pressure. */
+/* bem_drift of r with motion mo, the near field's n numbers copied to out. */
+static int near_drift(const hk_mesh *m, const bem_options *o, bem_results *r,
+                      const bem_motion *mo, double *out, size_t n)
+{
+    hk_error err;
+    int ok = bem_drift(m, o, r, mo, &err) == HK_OK;
+    if (ok)
+        memcpy(out, r->drift_pressure, n * sizeof *out);
+    return ok;
+}
+
 static void test_external_forces(void)
 {
     hk_mesh *m = bem_test_hemisphere(8, 8);
@@ -301,15 +312,8 @@ static void test_external_forces(void)
     bem_motion springs = {.rao = rao_a, .mass = M, .ext_stiffness = Ks};
     bem_motion lighter = {.rao = rao_b, .mass = Ml};
     bem_motion as_pressure = {.rao = rao_a, .mass = M};
-    ok = ok && bem_drift(m, &o, r, &springs, &err) == HK_OK;
-    if (ok)
-        memcpy(da, r->drift_pressure, sizeof da);
-    ok = ok && bem_drift(m, &o, r, &lighter, &err) == HK_OK;
-    if (ok)
-        memcpy(db, r->drift_pressure, sizeof db);
-    ok = ok && bem_drift(m, &o, r, &as_pressure, &err) == HK_OK;
-    if (ok)
-        memcpy(dc, r->drift_pressure, sizeof dc);
+    ok = ok && near_drift(m, &o, r, &springs, da, 12) && near_drift(m, &o, r, &lighter, db, 12) &&
+         near_drift(m, &o, r, &as_pressure, dc, 12);
     CHECK(ok);
     double big = 0, dsame = 0, dwrong = 0, drao = 0;
     for (int q = 0; ok && q < 12; q++) { /* a = 1 m: moments as they are */
@@ -337,11 +341,9 @@ static void test_external_forces(void)
     bem_motion damped = {.rao = rao, .mass = M, .ext_damping = Bs};
     bem_motion damped_as_pressure = {.rao = rao, .mass = M};
     double near[12] = {0}, dfar = 0, dfar_wrong = 0;
-    ok = ok && bem_drift(m, &o, r, &damped, &err) == HK_OK;
-    if (ok) {
-        memcpy(near, r->drift_pressure, sizeof near);
+    ok = ok && near_drift(m, &o, r, &damped, near, 12);
+    if (ok)
         dfar = far_near(r, 0, 0.02 * s);
-    }
     ok = ok && bem_drift(m, &o, r, &damped_as_pressure, &err) == HK_OK;
     if (ok)
         dfar_wrong = far_near(r, 0, 0.02 * s);
